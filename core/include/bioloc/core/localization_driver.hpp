@@ -1,0 +1,56 @@
+#pragma once
+
+#include <cstddef>
+
+#include "bioloc/core/laser_scan.hpp"
+#include "bioloc/core/localizer.hpp"
+#include "bioloc/core/pose2d.hpp"
+#include "bioloc/core/trajectory.hpp"
+
+namespace bioloc {
+
+/// @brief When a scan is worth a filter update: after this much motion since the last one.
+///
+/// Same rule as AMCL's update_min_d / update_min_a. Both zero means every scan updates.
+struct UpdateGate {
+  double min_distance = 0.25;  ///< metres travelled since the last update
+  double min_angle = 0.2;      ///< radians turned since the last update
+};
+
+/// @brief Feeds a stream of (odometry pose, scan) pairs to a Localizer and yields one pose
+/// per scan, whether or not the scan passed the gate.
+///
+/// A gated scan is answered with the last estimate moved by the odometry since that
+/// update, so the output has one pose per laser message, as evaluators expect.
+class LocalizationDriver {
+ public:
+  /// @brief Drive `localizer` (not owned; must outlive the driver) with the given gate.
+  LocalizationDriver(Localizer& localizer, const UpdateGate& gate);
+
+  /// @brief Process one scan taken when odometry read `odom_pose`; returns the pose to report.
+  StampedPose processScan(const Pose2D& odom_pose, const LaserScan& scan);
+
+  /// @brief Scans seen so far.
+  [[nodiscard]] std::size_t scans() const { return scans_; }
+  /// @brief Scans that passed the gate and updated the localizer.
+  [[nodiscard]] std::size_t updates() const { return updates_; }
+  /// @brief Wall-clock seconds spent inside Localizer::update, summed over all updates.
+  [[nodiscard]] double updateSeconds() const { return update_seconds_; }
+  /// @brief The estimate of the most recent update (before odometry propagation).
+  [[nodiscard]] const PoseEstimate& lastEstimate() const { return last_estimate_; }
+  /// @brief Whether the scan just processed updated the localizer.
+  [[nodiscard]] bool lastScanUpdated() const { return last_scan_updated_; }
+
+ private:
+  Localizer& localizer_;
+  UpdateGate gate_;
+  bool has_update_ = false;
+  bool last_scan_updated_ = false;
+  Pose2D last_update_odom_;
+  PoseEstimate last_estimate_;
+  std::size_t scans_ = 0;
+  std::size_t updates_ = 0;
+  double update_seconds_ = 0.0;
+};
+
+}  // namespace bioloc

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+namespace bioloc {
+
+/// @brief Wraps an angle to (-pi, pi].
+inline double normalizeAngle(double angle) {
+  angle = std::remainder(angle, 2.0 * std::numbers::pi);
+  if (angle <= -std::numbers::pi) angle += 2.0 * std::numbers::pi;
+  return angle;
+}
+
+/// @brief A planar pose: position in metres, heading in radians (counter-clockwise from +x).
+struct Pose2D {
+  double x = 0.0;
+  double y = 0.0;
+  double theta = 0.0;
+};
+
+/// @brief a ⊕ b: the pose b, given in a's frame, expressed in a's parent frame.
+inline Pose2D compose(const Pose2D& a, const Pose2D& b) {
+  const double c = std::cos(a.theta);
+  const double s = std::sin(a.theta);
+  return {a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, normalizeAngle(a.theta + b.theta)};
+}
+
+/// @brief The inverse transform: compose(p, inverse(p)) is the identity.
+inline Pose2D inverse(const Pose2D& p) {
+  const double c = std::cos(p.theta);
+  const double s = std::sin(p.theta);
+  return {-c * p.x - s * p.y, s * p.x - c * p.y, normalizeAngle(-p.theta)};
+}
+
+/// @brief a⁻¹ ⊕ b: the pose b seen from a. For two odometry poses this is the motion
+/// between them in the robot frame of a.
+inline Pose2D between(const Pose2D& a, const Pose2D& b) { return compose(inverse(a), b); }
+
+}  // namespace bioloc

@@ -1,0 +1,129 @@
+#include "bioloc/core/evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bioloc/core/pose2d.hpp"
+
+namespace bioloc {
+
+std::vector<PoseError> associate(const Trajectory& estimate, const Trajectory& truth,
+                                 double tolerance, std::size_t* unmatched) {
+  std::vector<PoseError> errors;
+  errors.reserve(estimate.size());
+  std::size_t missing = 0;
+  std::size_t j = 0;  // both series are sorted, so the nearest truth index only moves forward
+  for (const StampedPose& e : estimate) {
+    while (j + 1 < truth.size() &&
+           std::abs(truth[j + 1].stamp - e.stamp) <= std::abs(truth[j].stamp - e.stamp)) {
+      ++j;
+    }
+    if (truth.empty() || std::abs(truth[j].stamp - e.stamp) > tolerance) {
+      ++missing;
+      continue;
+    }
+    const Pose2D& t = truth[j].pose;
+    PoseError err;
+    err.stamp = e.stamp;
+    err.dx = e.pose.x - t.x;
+    err.dy = e.pose.y - t.y;
+    err.dyaw = normalizeAngle(e.pose.theta - t.theta);
+    err.dist = std::hypot(err.dx, err.dy);
+    errors.push_back(err);
+  }
+  if (unmatched != nullptr) *unmatched = missing;
+  return errors;
+}
+
+ErrorStatistics summarize(const std::vector<PoseError>& errors, std::size_t begin, std::size_t end,
+                          double error_threshold) {
+  ErrorStatistics s;
+  end = std::min(end, errors.size());
+  if (begin >= end) return s;
+  double sq = 0.0;
+  std::size_t below = 0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const PoseError& e = errors[i];
+    s.mean_abs_dx += std::abs(e.dx);
+    s.mean_abs_dy += std::abs(e.dy);
+    s.mean_dist += e.dist;
+    s.mean_abs_dyaw += std::abs(e.dyaw);
+    s.max_dist = std::max(s.max_dist, e.dist);
+    sq += e.dist * e.dist;
+    below += e.dist < error_threshold ? 1 : 0;
+  }
+  s.n = end - begin;
+  const auto n = static_cast<double>(s.n);
+  s.mean_abs_dx /= n;
+  s.mean_abs_dy /= n;
+  s.mean_dist /= n;
+  s.mean_abs_dyaw /= n;
+  s.rmse_dist = std::sqrt(sq / n);
+  s.frac_below_thr = static_cast<double>(below) / n;
+  return s;
+}
+
+SettleResult findSettle(const std::vector<PoseError>& errors, std::size_t begin, std::size_t end,
+                        double error_threshold, double hold_time) {
+  end = std::min(end, errors.size());
+  std::size_t run_start = end;  // first index of the current below-threshold run
+  for (std::size_t i = begin; i < end; ++i) {
+    if (errors[i].dist >= error_threshold) {
+      run_start = end;
+      continue;
+    }
+    if (run_start == end) run_start = i;
+    if (errors[i].stamp - errors[run_start].stamp >= hold_time) {
+      return {true, errors[run_start].stamp};
+    }
+  }
+  return {};
+}
+
+EvaluationReport evaluate(const Trajectory& estimate, const Trajectory& truth,
+                          const std::vector<double>& kidnap_stamps,
+                          const EvaluationParams& params) {
+  EvaluationReport r;
+  r.errors = associate(estimate, truth, params.association_tolerance, &r.unmatched);
+  const std::size_t n = r.errors.size();
+  r.whole_run = summarize(r.errors, 0, n, params.error_threshold);
+  if (n == 0) return r;
+
+  const auto indexAfter = [&](double stamp) {
+    return static_cast<std::size_t>(
+        std::upper_bound(r.errors.begin(), r.errors.end(), stamp,
+                         [](double s, const PoseError& e) { return s < e.stamp; }) -
+        r.errors.begin());
+  };
+
+  // Convergence is judged before the first kidnap, so a later recovery is not mistaken for it.
+  std::vector<double> kidnaps = kidnap_stamps;
+  std::sort(kidnaps.begin(), kidnaps.end());
+  const std::size_t first_kidnap = kidnaps.empty() ? n : indexAfter(kidnaps.front());
+  const SettleResult settle =
+      findSettle(r.errors, 0, first_kidnap, params.error_threshold, params.hold_time);
+  r.converged = settle.settled;
+  if (settle.settled) {
+    r.time_to_converge = settle.settle_stamp - r.errors.front().stamp;
+    const std::size_t from = static_cast<std::size_t>(
+        std::lower_bound(r.errors.begin(), r.errors.end(), settle.settle_stamp,
+                         [](const PoseError& e, double s) { return e.stamp < s; }) -
+        r.errors.begin());
+    r.after_convergence = summarize(r.errors, from, n, params.error_threshold);
+  }
+
+  for (std::size_t k = 0; k < kidnaps.size(); ++k) {
+    const std::size_t begin = indexAfter(kidnaps[k]);
+    const std::size_t end = k + 1 < kidnaps.size() ? indexAfter(kidnaps[k + 1]) : n;
+    const SettleResult rec =
+        findSettle(r.errors, begin, end, params.error_threshold, params.hold_time);
+    KidnapRecovery kr;
+    kr.stamp = kidnaps[k];
+    kr.recovered = rec.settled;
+    if (rec.settled) kr.recovery_time = rec.settle_stamp - kidnaps[k];
+    r.kidnaps.push_back(kr);
+  }
+  return r;
+}
+
+}  // namespace bioloc

@@ -1,0 +1,30 @@
+# One GoogleTest binary per library folder; each tests/<folder>/*.cpp is one unit.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(BIOLOC_DATA_DIR ${PROJECT_SOURCE_DIR}/data)
+
+function(bioloc_add_test_suite name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE BIOLOC_DATA_DIR="${BIOLOC_DATA_DIR}"
+                                             BIOLOC_CLI="$<TARGET_FILE:bioloc>")
+  bioloc_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+bioloc_add_test_suite(test_core core bioloc_core)
+bioloc_add_test_suite(test_posecell core/posecell bioloc_core)
+bioloc_add_test_suite(test_mcl core/mcl bioloc_core)
+bioloc_add_test_suite(test_maps maps bioloc_maps)
+bioloc_add_test_suite(test_frontend frontend bioloc_frontend)
+bioloc_add_test_suite(test_sim sim bioloc_frontend)
+bioloc_add_test_suite(test_apps apps bioloc_frontend nlohmann_json::nlohmann_json)
+if(TARGET test_apps)
+  add_dependencies(test_apps bioloc)
+endif()
