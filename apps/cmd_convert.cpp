@@ -1,0 +1,92 @@
+// `bioloc convert radish`: a SLAM-corrected Radish CARMEN log becomes a localization case.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "bioloc/core/error.hpp"
+#include "bioloc/frontend/radish_converter.hpp"
+#include "command_registry.hpp"
+
+namespace bioloc::cli {
+namespace {
+
+struct ConvertOptions {
+  std::string log;
+  std::string output;
+  bool force = false;
+  RadishConversionParams params;
+};
+
+}  // namespace
+
+void registerConvert(CLI::App& app, CommandRegistry& registry) {
+  CLI::App* convert = app.add_subcommand(
+      "convert", "Turn recorded data sets into bioloc case directories (see `convert radish`)");
+  convert->require_subcommand(1);
+  auto opt = std::make_shared<ConvertOptions>();
+  CLI::App* sub = convert->add_subcommand(
+      "radish", "Convert a SLAM-corrected Radish log into a case directory");
+  sub->footer(
+      "Convert a SLAM-corrected Radish CARMEN log (FLASER lines carrying corrected poses,\n"
+      "ODOM lines = last corrected pose + raw odometry increment) into a case directory:\n"
+      "  map.yaml/map.pgm  occupancy map, log-odds ray casting on the corrected poses\n"
+      "  run.log           ODOM + ROBOTLASER1 + TRUEPOS with the raw odometry rebuilt\n"
+      "  groundtruth.tum   the corrected poses, one per scan\n"
+      "  meta.json         scenario, initial pose, kidnap times, timestamp notes\n"
+      "With --kidnap N the log is spliced N times (near 50 s, 150 s, ...): the robot jumps\n"
+      "1-3 m (even splices) or more than 5 m (odd splices) while odometry reports no motion.\n"
+      "Example:\n"
+      "  bioloc convert radish freiburg-079-corrected.log.gz --output cases/fr079 \\\n"
+      "         --source \"Radish, Freiburg building 079\"");
+  sub->add_option("log", opt->log, "Corrected CARMEN log (.log, .clf or .gz)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_option("--output", opt->output, "Case directory to write")->required();
+  sub->add_option("--kidnap", opt->params.kidnaps, "Number of artificial kidnaps to splice in")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 10));
+  sub->add_option("--kidnap-first", opt->params.first_kidnap_time,
+                  "Seconds after the start of the first kidnap")
+      ->capture_default_str();
+  sub->add_option("--kidnap-spacing", opt->params.kidnap_spacing, "Seconds between kidnaps")
+      ->capture_default_str();
+  sub->add_option("--resolution", opt->params.mapping.resolution, "Map resolution, m/cell")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--max-range", opt->params.mapping.max_range,
+                  "Readings longer than this (m) are not used for mapping")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--source", opt->params.source_name,
+                  "Name of the data set for meta.json, e.g. \"Radish, Freiburg building 079\"");
+  sub->add_flag("--gzip", opt->params.compress_log, "Write run.log.gz instead of run.log");
+  sub->add_flag("--force", opt->force, "Write into a non-empty output directory");
+
+  registry.add(sub, [opt] {
+    namespace fs = std::filesystem;
+    if (fs::exists(opt->output) && !fs::is_empty(opt->output) && !opt->force) {
+      throw ConfigError(opt->output + " exists and is not empty (use --force to overwrite)");
+    }
+    const RadishConversionReport r = convertRadish(opt->log, opt->output, opt->params);
+    std::printf("case %s\n", opt->output.c_str());
+    std::printf("  scans       %zu of %zu in the source, %zu ODOM lines\n", r.output_scans,
+                r.source_scans, r.output_odometry);
+    std::printf("  duration    %.1f s, ground truth travels %.1f m\n", r.duration, r.path_length);
+    std::printf("  map         %d x %d cells at %.3f m\n", r.map_width, r.map_height,
+                opt->params.mapping.resolution);
+    std::printf("  timestamps  %s\n", r.timestamp_note.c_str());
+    std::printf("  truth       %.2f%% of scans on free cells\n", 100.0 * r.truth_in_free_fraction);
+    if (opt->params.kidnaps == 0) {
+      std::printf("  odometry    drifts %.2f m from the truth by the end (max %.2f m)\n",
+                  r.odometry_drift_final, r.odometry_drift_max);
+    }
+    for (std::size_t k = 0; k < r.kidnap_stamps.size(); ++k) {
+      std::printf("  kidnap      at %.2f s, %.2f m\n", r.kidnap_stamps[k], r.kidnap_distances[k]);
+    }
+    return 0;
+  });
+}
+
+}  // namespace bioloc::cli

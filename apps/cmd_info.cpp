@@ -1,0 +1,125 @@
+// `bioloc info`: what is in a map, a log or a case directory, for a quick sanity check.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include "bioloc/core/error.hpp"
+#include "bioloc/frontend/case_directory.hpp"
+#include "bioloc/frontend/log_summary.hpp"
+#include "bioloc/frontend/tum_io.hpp"
+#include "bioloc/maps/occupancy_grid.hpp"
+#include "bioloc/maps/ros_map_io.hpp"
+#include "command_registry.hpp"
+
+namespace bioloc::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool hasExtension(const fs::path& path, std::initializer_list<const char*> extensions) {
+  const std::string ext = path.extension().string();
+  for (const char* e : extensions) {
+    if (ext == e) return true;
+  }
+  return false;
+}
+
+void printMap(const fs::path& yaml) {
+  const OccupancyGrid map = loadRosMap(yaml);
+  const GridGeometry& g = map.geometry();
+  const double cell_area = g.resolution * g.resolution;
+  const auto free = map.count(Occupancy::Free);
+  std::printf("map %s\n", yaml.string().c_str());
+  std::printf("  size        %d x %d cells, %.2f x %.2f m\n", g.width, g.height, g.sizeX(),
+              g.sizeY());
+  std::printf("  resolution  %.4f m/cell\n", g.resolution);
+  std::printf("  origin      (%.3f, %.3f) m\n", g.origin_x, g.origin_y);
+  std::printf("  free        %zu cells, %.2f m^2\n", free, static_cast<double>(free) * cell_area);
+  std::printf("  occupied    %zu cells\n", map.count(Occupancy::Occupied));
+  std::printf("  unknown     %zu cells\n", map.count(Occupancy::Unknown));
+}
+
+void printLog(const fs::path& log) {
+  const LogSummary s = summarizeLog(log);
+  std::printf("log %s\n", log.string().c_str());
+  std::printf("  lines       %zu (%zu comments)\n", s.stats.lines, s.stats.comments);
+  std::printf("  messages    %zu laser, %zu odometry, %zu truepos, %zu param\n", s.stats.laser,
+              s.stats.odom, s.stats.truepos, s.stats.param);
+  for (const auto& [type, count] : s.stats.skipped) {
+    std::printf("  skipped     %zu %s (unknown message type)\n", count, type.c_str());
+  }
+  if (s.stats.laser + s.stats.odom + s.stats.truepos > 0) {
+    std::printf("  duration    %.3f s (%.6f .. %.6f)\n", s.last_stamp - s.first_stamp,
+                s.first_stamp, s.last_stamp);
+  }
+  if (s.stats.laser > 0) {
+    std::string types;
+    for (const auto& t : s.laser_types_seen) types += (types.empty() ? "" : ", ") + t;
+    const double deg = 180.0 / std::numbers::pi;
+    std::printf(
+        "  laser       %s; %zu..%zu beams from %.2f to %.2f deg, step %.3f deg, max %.2f m\n",
+        types.c_str(), s.beams_min, s.beams_max, s.angle_min * deg, s.angle_max * deg,
+        s.angle_increment * deg, s.range_max);
+  }
+  if (s.stats.invalid_ranges > 0) {
+    std::printf("  warning     %zu NaN/inf/negative ranges kept as invalid beams\n",
+                s.stats.invalid_ranges);
+  }
+  if (s.stats.backwards_stamps > 0) {
+    std::printf("  warning     %zu timestamps go backwards\n", s.stats.backwards_stamps);
+  }
+}
+
+void printCase(const fs::path& root) {
+  const CaseDirectory dir{root};
+  std::printf("case %s\n", root.string().c_str());
+  const CaseMeta meta = readCaseMeta(dir.meta());
+  std::printf("  scenario    %s\n", meta.scenario.c_str());
+  if (meta.initial_pose) {
+    std::printf("  initial     (%.3f, %.3f, %.3f rad)\n", meta.initial_pose->x,
+                meta.initial_pose->y, meta.initial_pose->theta);
+  }
+  for (const double t : meta.kidnaps) std::printf("  kidnap at   %.2f s\n", t);
+  const Trajectory truth = readTum(dir.groundTruth());
+  std::printf("  groundtruth %zu poses\n", truth.size());
+  printMap(dir.mapYaml());
+  printLog(dir.runLog());
+}
+
+}  // namespace
+
+void registerInfo(CLI::App& app, CommandRegistry& registry) {
+  auto paths = std::make_shared<std::vector<std::string>>();
+  CLI::App* sub = app.add_subcommand("info", "Summarise a map, a CARMEN log or a case directory");
+  sub->footer(
+      "Summarise a map (ROS map YAML), a CARMEN log (.log, .clf, .gz) or a case directory.\n"
+      "Examples:\n"
+      "  bioloc info data/sim-maze-tracking/map.yaml\n"
+      "  bioloc info data/radish/freiburg-079-corrected.log.gz\n"
+      "  bioloc info data/sim-maze-tracking");
+  sub->add_option("paths", *paths, "Maps, logs or case directories")
+      ->required()
+      ->check(CLI::ExistingPath);
+  registry.add(sub, [paths] {
+    for (const std::string& p : *paths) {
+      const fs::path path(p);
+      if (fs::is_directory(path)) {
+        printCase(path);
+      } else if (hasExtension(path, {".yaml", ".yml"})) {
+        printMap(path);
+      } else if (hasExtension(path, {".log", ".clf", ".gz", ".txt"})) {
+        printLog(path);
+      } else {
+        throw InputError(p,
+                         "unknown kind of file: expected a map .yaml, a CARMEN log "
+                         "(.log, .clf, .gz) or a case directory");
+      }
+    }
+    return 0;
+  });
+}
+
+}  // namespace bioloc::cli

@@ -1,0 +1,174 @@
+// `bioloc localize`: run one localizer along a CARMEN log and write a TUM trajectory.
+#include <tbb/global_control.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bioloc/core/error.hpp"
+#include "bioloc/frontend/case_directory.hpp"
+#include "bioloc/frontend/localization_run.hpp"
+#include "bioloc/frontend/tum_io.hpp"
+#include "bioloc/maps/ros_map_io.hpp"
+#include "command_registry.hpp"
+
+namespace bioloc::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct LocalizeOptions {
+  std::string case_dir, map, log, output, method = "posecell", config, preset = "default";
+  std::string summary_json;
+  std::vector<double> initial_pose, initial_sigma;
+  bool global = false, quiet = false, dump_config = false;
+  int threads = 0;
+  std::optional<std::uint64_t> seed;
+};
+
+std::string casePath(const LocalizeOptions& o, const std::string& given, const fs::path& in_case) {
+  if (!given.empty()) return given;
+  if (o.case_dir.empty()) return {};
+  return in_case.string();
+}
+
+int runLocalize(const LocalizeOptions& o) {
+  LocalizationConfig config = localizationPreset(o.preset);
+  if (!o.config.empty()) applyConfigYaml(o.config, config);
+  if (o.seed) {
+    config.mcl.seed = *o.seed;
+    config.posecell.network.seed = *o.seed;
+  }
+  if (o.dump_config) {
+    std::fputs(configToYaml(config).c_str(), stdout);
+    return 0;
+  }
+
+  const CaseDirectory dir{o.case_dir};
+  const std::string map_path = casePath(o, o.map, dir.mapYaml());
+  const std::string log_path = casePath(o, o.log, dir.runLog());
+  if (map_path.empty() || log_path.empty()) {
+    throw ConfigError("give --map and --log, or --case DIR");
+  }
+  if (o.output.empty()) throw ConfigError("give --output EST.tum");
+
+  LocalizationRunOptions run;
+  run.method = parseLocalizationMethod(o.method);
+  run.config = config;
+  if (!o.initial_pose.empty()) {
+    run.initial_pose = Pose2D{o.initial_pose[0], o.initial_pose[1], o.initial_pose[2]};
+  } else if (!o.case_dir.empty() && !o.global) {
+    const CaseMeta meta = readCaseMeta(dir.meta());
+    run.initial_pose = meta.initial_pose;
+    if (meta.initial_sigma) run.initial_sigma = *meta.initial_sigma;
+  }
+  if (!o.initial_sigma.empty()) run.initial_sigma = {o.initial_sigma[0], o.initial_sigma[1]};
+  if (o.global) run.initial_pose.reset();
+  if (!o.quiet) {
+    run.progress = [](const RunProgress& p) {
+      std::fprintf(stderr, "\r  %zu scans (%zu updates), %.1f s of log in %.1f s wall   ", p.scans,
+                   p.updates, p.log_seconds, p.wall_seconds);
+    };
+  }
+
+  std::unique_ptr<tbb::global_control> threads;
+  if (o.threads > 0) {
+    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    static_cast<std::size_t>(o.threads));
+  }
+  const OccupancyGrid map = loadRosMap(map_path);
+  const LocalizationRunResult r = runLocalization(map, log_path, run);
+  if (!o.quiet) std::fputc('\n', stderr);
+  writeTum(o.output, r.trajectory);
+
+  const double ms_per_update =
+      r.updates > 0 ? 1e3 * r.update_seconds / static_cast<double>(r.updates) : 0.0;
+  const double scans_per_s =
+      r.wall_seconds > 0 ? static_cast<double>(r.scans) / r.wall_seconds : 0.0;
+  // The parallelism in effect: --threads if given, else what TBB chose for this machine.
+  const auto thread_count = static_cast<int>(
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  std::printf(
+      "%s: %zu scans, %zu updates, %.3f ms per update, %.0f scans/s end to end "
+      "(%.2f s wall, %.2f s setup, %d threads)\n",
+      o.method.c_str(), r.scans, r.updates, ms_per_update, scans_per_s, r.wall_seconds,
+      r.setup_seconds, thread_count);
+  if (r.reinitializations > 0) {
+    std::printf("%s: all activity died %zu times; re-initialized globally each time\n",
+                o.method.c_str(), r.reinitializations);
+  }
+  if (!o.summary_json.empty()) {
+    const nlohmann::json j = {{"method", o.method},
+                              {"scans", r.scans},
+                              {"updates", r.updates},
+                              {"wall_s", r.wall_seconds},
+                              {"setup_s", r.setup_seconds},
+                              {"update_s", r.update_seconds},
+                              {"ms_per_update", ms_per_update},
+                              {"scans_per_s", scans_per_s},
+                              {"threads", thread_count},
+                              {"reinitializations", r.reinitializations}};
+    std::ofstream out(o.summary_json);
+    out << j.dump(2) << '\n';
+    if (!out) throw InputError(o.summary_json, "cannot write");
+  }
+  return 0;
+}
+
+}  // namespace
+
+void registerLocalize(CLI::App& app, CommandRegistry& registry) {
+  auto o = std::make_shared<LocalizeOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "localize", "Localize along a CARMEN log with the pose-cell network or MCL");
+  sub->footer(
+      "Localize along a CARMEN log on a map and write one TUM pose per laser message\n"
+      "(stamped with its ipc timestamp, from the first scan on, before convergence too).\n"
+      "Methods:\n"
+      "  posecell  the pose-cell attractor network (Zhuang et al.), sparse and parallel\n"
+      "  mcl       Monte Carlo Localization with AMCL's models and defaults\n"
+      "Without --initial-pose the run is global: the belief starts over all free space.\n"
+      "With --case DIR, the map, log and (unless --global) the initial pose come from the\n"
+      "case directory. Parameters: --preset, then --config YAML (docs/PARAMETERS.md);\n"
+      "--dump-config prints the result.\n"
+      "Examples:\n"
+      "  bioloc localize --case data/sim-maze-tracking --method posecell --output est.tum\n"
+      "  bioloc localize --map map.yaml --log run.log --method mcl --preset augmented \\\n"
+      "                  --output est.tum --threads 2");
+  sub->add_option("--case", o->case_dir, "Case directory (map.yaml, run.log, meta.json)")
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--map", o->map, "ROS map YAML")->check(CLI::ExistingFile);
+  sub->add_option("--log", o->log, "CARMEN log (.log, .clf, .gz)")->check(CLI::ExistingFile);
+  sub->add_option("--method", o->method, "posecell or mcl")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"posecell", "mcl"}));
+  sub->add_option("--output", o->output, "Estimated trajectory to write (TUM)");
+  sub->add_option("--initial-pose", o->initial_pose, "Initial estimate X,Y,YAW (m, m, rad)")
+      ->delimiter(',')
+      ->expected(3);
+  sub->add_option("--initial-sigma", o->initial_sigma,
+                  "Standard deviations SXY,SYAW of the initial estimate (m, rad)")
+      ->delimiter(',')
+      ->expected(2);
+  sub->add_flag("--global", o->global, "Ignore any initial pose: localize globally");
+  sub->add_option("--preset", o->preset,
+                  "default | paper (pose cells as printed) | amcl | augmented | amcl_literal")
+      ->capture_default_str();
+  sub->add_option("--config", o->config, "YAML file of parameters (overrides the preset)")
+      ->check(CLI::ExistingFile);
+  sub->add_flag("--dump-config", o->dump_config, "Print the parameters in effect and exit");
+  sub->add_option("--seed", o->seed, "Seed of the random numbers (same seed, same output)");
+  sub->add_option("--threads", o->threads, "Worker threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--summary-json", o->summary_json, "Write the run's cost figures as JSON");
+  sub->add_flag("--quiet", o->quiet, "No progress line");
+  registry.add(sub, [o] { return runLocalize(*o); });
+}
+
+}  // namespace bioloc::cli

@@ -1,0 +1,172 @@
+// `bioloc simulate`: a simulated case with exact ground truth (see docs/SIMULATOR.md).
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "bioloc/core/error.hpp"
+#include "bioloc/frontend/sim/case_simulator.hpp"
+#include "command_registry.hpp"
+
+namespace bioloc::cli {
+namespace {
+
+struct SimulateOptions {
+  std::string world = "maze";
+  std::string scenario = "tracking";
+  std::uint64_t seed = 1;
+  std::string output;
+  double duration = 200.0;
+  int beams = 360;
+  double fov_deg = 360.0;
+  double rate = 10.0;
+  double range_max = 12.0;
+  double range_noise = 0.01;
+  double dropout = 0.01;
+  double odom_rate = 20.0;
+  std::vector<double> odom_alpha = {0.05, 0.01, 0.05, 0.01};
+  std::vector<double> sensor_offset = {0.0, 0.0, 0.0};
+  bool force = false;
+  bool quiet = false;
+};
+
+// CLI11 reads "-3" into an unsigned seed as 2^64 - 3 and saturates values above 2^64 - 1, so
+// the text is checked before it converts.
+CLI::Validator wholeNumber() {
+  return CLI::Validator(
+      [](std::string& text) {
+        const std::string max = "18446744073709551615";
+        const bool digits =
+            !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        const bool fits = text.size() < max.size() || (text.size() == max.size() && text <= max);
+        return digits && fits ? std::string()
+                              : "seed must be a whole number in [0, 2^64 - 1], got '" + text + "'";
+      },
+      "UINT");
+}
+
+sim::SimConfig toConfig(const SimulateOptions& o) {
+  sim::SimConfig c;
+  c.world = o.world;
+  c.scenario = sim::parseScenario(o.scenario);
+  c.seed = o.seed;
+  c.duration = o.duration;
+  c.lidar.beams = o.beams;
+  c.lidar.fov = o.fov_deg * std::numbers::pi / 180.0;
+  c.lidar.rate = o.rate;
+  c.lidar.range_max = o.range_max;
+  c.lidar.range_noise = o.range_noise;
+  c.lidar.dropout = o.dropout;
+  c.lidar.sensor_offset = {o.sensor_offset[0], o.sensor_offset[1],
+                           o.sensor_offset[2] * std::numbers::pi / 180.0};
+  c.odom_rate = o.odom_rate;
+  c.odom_noise = {o.odom_alpha[0], o.odom_alpha[1], o.odom_alpha[2], o.odom_alpha[3]};
+  return c;
+}
+
+void printSummary(const SimulateOptions& o, const sim::SimConfig& c, const sim::SimSummary& s) {
+  std::printf("wrote case %s (world %s, scenario %s, seed %llu)\n", o.output.c_str(),
+              c.world.c_str(), o.scenario.c_str(), static_cast<unsigned long long>(c.seed));
+  std::printf("  duration    %.1f s\n", s.duration);
+  std::printf("  scans       %zu (%d beams over %.0f deg, %.4g Hz)\n", s.scans, c.lidar.beams,
+              o.fov_deg, c.lidar.rate);
+  std::printf("  odometry    %zu samples (%.4g Hz)\n", s.odometry, c.odom_rate);
+  std::printf("  travelled   %.1f m, %zu stops, %zu goals\n", s.distance, s.trajectory.pauses,
+              s.trajectory.goals);
+  for (const sim::Teleport& t : s.teleports) {
+    std::printf("  kidnap      at %.2f s: (%.2f, %.2f) -> (%.2f, %.2f), %.2f m\n", t.stamp,
+                t.from.x, t.from.y, t.to.x, t.to.y,
+                std::hypot(t.to.x - t.from.x, t.to.y - t.from.y));
+  }
+}
+
+}  // namespace
+
+void registerSimulate(CLI::App& app, CommandRegistry& registry) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "simulate",
+      "Simulate a robot with a 2D LiDAR and wheel odometry in a built-in world and write a\n"
+      "case directory with exact ground truth: map.yaml + map.pgm (the world at 0.05 m),\n"
+      "run.log (CARMEN: ODOM, ROBOTLASER1, TRUEPOS), groundtruth.tum and meta.json.\n"
+      "Scenarios:\n"
+      "  tracking  meta.json gives the true initial pose (sigma 0.3 m, 0.2 rad)\n"
+      "  global    no initial pose: the localizer must find the robot anywhere\n"
+      "  kidnap    as tracking, but the robot is carried away twice while odometry sees\n"
+      "            nothing: 1-3 m at duration/4 and more than 5.5 m at 3*duration/4\n"
+      "            (50 s and 150 s for the default 200 s); meta.json lists the times\n"
+      "Worlds: maze (15 x 12 m, corridors, pillars, a diagonal wall, two identical rooms),\n"
+      "office (20 x 10 m, rooms off a corridor). The same arguments give byte-identical files.\n"
+      "Example:\n"
+      "  bioloc simulate --world maze --scenario kidnap --seed 1 --beams 180 --output case");
+  sub->add_option("--world", o->world, "Built-in world")
+      ->check(CLI::IsMember({"maze", "office"}))
+      ->capture_default_str();
+  sub->add_option("--scenario", o->scenario, "tracking | global | kidnap")
+      ->check(CLI::IsMember({"tracking", "global", "kidnap"}))
+      ->capture_default_str();
+  sub->add_option("--seed", o->seed, "Varies the world's layout and the whole run")
+      ->check(wholeNumber())
+      ->capture_default_str();
+  sub->add_option("--output,-o", o->output, "Case directory to write (created if missing)")
+      ->required();
+  sub->add_option("--duration", o->duration, "Seconds to simulate, up to 3600")
+      ->check(CLI::Range(1e-3, 3600.0))
+      ->capture_default_str();
+  sub->add_option("--beams", o->beams, "LiDAR beams per scan")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  sub->add_option("--fov", o->fov_deg, "LiDAR field of view, degrees, centred ahead")
+      ->check(CLI::Range(1e-3, 360.0))
+      ->capture_default_str();
+  sub->add_option("--rate", o->rate, "LiDAR scans per second")
+      ->check(CLI::Range(1e-3, 1000.0))
+      ->capture_default_str();
+  sub->add_option("--range-max", o->range_max, "LiDAR maximum range, m")
+      ->check(CLI::Range(0.1, 1000.0))
+      ->capture_default_str();
+  sub->add_option("--range-noise", o->range_noise, "Std. dev. of the Gaussian range noise, m")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  sub->add_option("--dropout", o->dropout, "Probability that a beam returns nothing")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  sub->add_option("--odom-rate", o->odom_rate, "Odometry samples per second")
+      ->check(CLI::Range(1e-3, 1000.0))
+      ->capture_default_str();
+  sub->add_option("--odom-alpha", o->odom_alpha,
+                  "Odometry motion-model noise a1,a2,a3,a4 (variance factors, as ROS AMCL)")
+      ->delimiter(',')
+      ->expected(4)
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  sub->add_option("--sensor-offset", o->sensor_offset,
+                  "LiDAR pose on the robot: x,y in m and yaw in degrees")
+      ->delimiter(',')
+      ->expected(3)
+      ->capture_default_str();
+  sub->add_flag("--force", o->force, "Write into a non-empty directory, replacing the case files");
+  sub->add_flag("--quiet,-q", o->quiet, "No progress line on stderr");
+
+  registry.add(sub, [o] {
+    const sim::SimConfig config = toConfig(*o);
+    sim::SimOutputOptions output;
+    output.force = o->force;
+    if (!o->quiet) {
+      output.progress = [](double done, double total) {
+        std::fprintf(stderr, "\rsimulating %.0f / %.0f s", done, total);
+        if (done >= total) std::fprintf(stderr, "\n");
+        std::fflush(stderr);
+      };
+    }
+    const sim::SimSummary summary = sim::simulateCase(config, o->output, output);
+    printSummary(*o, config, summary);
+    return 0;
+  });
+}
+
+}  // namespace bioloc::cli

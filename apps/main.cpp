@@ -1,0 +1,50 @@
+// bioloc: global localization on 2D maps from LiDAR. The CLI is thin: each subcommand
+// lives in its own cmd_*.cpp and calls the libraries.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <new>
+
+#include "bioloc/core/error.hpp"
+#include "command_registry.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "bioloc: global localization of a mobile robot on a 2D map from LiDAR, with a\n"
+      "pose-cell attractor network (Zhuang et al.) and a Monte Carlo Localization baseline.\n"
+      "Run `bioloc <command> --help` for each command's options."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "bioloc 0.1.0");
+
+  bioloc::cli::CommandRegistry registry;
+  bioloc::cli::registerInfo(app, registry);
+  bioloc::cli::registerSimulate(app, registry);
+  bioloc::cli::registerLocalize(app, registry);
+  bioloc::cli::registerEvaluate(app, registry);
+  bioloc::cli::registerMap(app, registry);
+  bioloc::cli::registerConvert(app, registry);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    for (const auto& [sub, run] : registry.commands()) {
+      if (sub->parsed()) return run();
+    }
+  } catch (const bioloc::InputError& e) {
+    std::fprintf(stderr, "bioloc: error: %s\n", e.what());
+    return 2;
+  } catch (const bioloc::ConfigError& e) {
+    std::fprintf(stderr, "bioloc: invalid configuration: %s\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "bioloc: error: out of memory\n");
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bioloc: error: %s\n", e.what());
+    return 1;
+  }
+  return 1;
+}

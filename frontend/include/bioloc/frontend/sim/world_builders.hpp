@@ -1,0 +1,37 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bioloc/frontend/sim/world.hpp"
+
+namespace bioloc::sim {
+
+/// @brief Wall thickness of the built-in worlds, metres. Wall faces fall on 0.05 m borders so
+/// that a 0.05 m raster of the world has no half-covered cells.
+inline constexpr double kWallThickness = 0.1;
+
+/// @brief The maze, after the paper's simulated maze: 15 m × 12 m of 1.5 m maze cells
+/// (corridors 1.4 m wide between 0.1 m walls), generated from `seed` (Kruskal on the cells,
+/// then some extra openings so that there are loops).
+///
+/// Fixed features, whatever the seed: two identical 3 m × 3 m rooms with a pillar in the
+/// middle and one door at the same place (a translated copy, so a LiDAR cannot tell them
+/// apart from inside), a 4.5 m × 3 m hall with a square and a round pillar, and a room whose
+/// outer corner is cut by a diagonal wall. The seed also moves an alcove along the top wall.
+World makeMazeWorld(std::uint64_t seed);
+
+/// @brief An office floor: 20 m × 10 m, a corridor 1.4 m wide through the middle with rooms of
+/// 3–6 m width on both sides, each with a 1 m door at a seeded place and sometimes a desk
+/// against its back wall.
+World makeOfficeWorld(std::uint64_t seed);
+
+/// @brief The names makeWorld() accepts.
+std::vector<std::string> worldNames();
+
+/// @brief The built-in world called `name`; throws ConfigError for an unknown name.
+World makeWorld(std::string_view name, std::uint64_t seed);
+
+}  // namespace bioloc::sim
