@@ -1,0 +1,127 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <tsl/robin_set.h>
+
+#include "bioloc/core/grid.hpp"
+#include "bioloc/core/laser_scan.hpp"
+#include "bioloc/core/likelihood_grid.hpp"
+#include "bioloc/core/localizer.hpp"
+#include "bioloc/core/mcl/counter_rng.hpp"
+#include "bioloc/core/mcl/free_space_sampler.hpp"
+#include "bioloc/core/mcl/kld_sampling.hpp"
+#include "bioloc/core/mcl/likelihood_field_model.hpp"
+#include "bioloc/core/mcl/mcl_params.hpp"
+#include "bioloc/core/mcl/odometry_motion_model.hpp"
+#include "bioloc/core/mcl/particle_clusterer.hpp"
+#include "bioloc/core/mcl/systematic_resampler.hpp"
+#include "bioloc/core/pose2d.hpp"
+
+namespace bioloc {
+
+/// @brief Monte Carlo Localization as ROS AMCL does it: odometry motion model,
+/// likelihood-field sensor model, KLD-adaptive low-variance resampling, optional
+/// Augmented-MCL recovery, estimate from the heaviest particle cluster.
+///
+/// Random numbers are counter-based (see mcl::CounterRng), so for one seed the particles
+/// and estimates are bit-identical for any TBB thread count. Buffers are sized for
+/// max_particles at construction: update() does not allocate once it has seen a scan of
+/// the largest size. Not thread-safe: one thread drives one localizer.
+class MclLocalizer : public Localizer {
+ public:
+  /// @brief A filter on a likelihood field (exp(-d²/2σ_hit²), see
+  /// mcl::LikelihoodFieldModel) and a mask of free cells (non-zero = free) for
+  /// global initialisation and recovery. `field` must outlive the localizer; the mask is
+  /// copied. The filter starts empty: call an initialize function before update().
+  /// @throws ConfigError for invalid params, an empty field, a field value outside [0, 1]
+  ///         or a mask without free cells.
+  MclLocalizer(const LikelihoodGrid& field, const Grid2D<std::uint8_t>& free_mask,
+               const MclParams& params);
+
+  /// @brief max_particles poses uniform over the free cells, uniform heading.
+  void initializeGlobal() override;
+  /// @brief max_particles poses from N(mean, diag(σ_xy², σ_xy², σ_θ²)), as AMCL's pf_init.
+  /// @throws ConfigError if a sigma is negative or anything is not finite.
+  void initializeGaussian(const Pose2D& mean, double sigma_xy, double sigma_theta) override;
+  /// @brief predict(motion), weigh(scan) and, every resample_interval weighings, resample().
+  /// The update gate (update_min_d / update_min_a) is the driver's job.
+  /// @throws std::logic_error before initialisation; ConfigError for a non-finite motion;
+  ///         InputError for a scan with usable beams but no finite range_max.
+  void update(const Pose2D& motion, const LaserScan& scan) override;
+  /// @brief The heaviest cluster's weighted mean and covariance; confidence is its weight
+  /// share. Before initialisation: the zero pose with confidence 0.
+  [[nodiscard]] PoseEstimate estimate() const override;
+
+  /// @brief Motion step alone: every particle moves by its own sample of the odometry
+  /// motion model. Part of update(), public for benchmarks and custom drivers.
+  void predict(const Pose2D& motion);
+  /// @brief Sensor step alone: weights multiplied by the scan likelihood and normalised;
+  /// updates the recovery averages. Returns false (and changes nothing) when the scan has
+  /// no usable beam.
+  bool weigh(const LaserScan& scan);
+  /// @brief Resampling step alone: KLD-sized, low-variance, with recovery particles.
+  void resample();
+
+  /// @brief The particle poses.
+  [[nodiscard]] std::span<const Pose2D> particles() const { return poses_; }
+  /// @brief The particle weights, normalised to sum 1.
+  [[nodiscard]] std::span<const double> weights() const { return weights_; }
+  /// @brief The current number of particles.
+  [[nodiscard]] std::size_t particleCount() const { return poses_.size(); }
+  /// @brief Number of clusters behind the last estimate().
+  [[nodiscard]] std::size_t clusterCount() const;
+  /// @brief Probability that a resampled particle is replaced by a random one:
+  /// max(0, 1 - w_fast / w_slow); 0 while recovery is off.
+  [[nodiscard]] double recoveryProbability() const;
+  /// @brief The recovery probability the last resample() used (recoveryProbability() is
+  /// reset to 0 once random particles have been injected, as AMCL does).
+  [[nodiscard]] double lastRecoveryProbability() const { return last_recovery_probability_; }
+  /// @brief Whether the filter holds particles.
+  [[nodiscard]] bool initialized() const { return !poses_.empty(); }
+  /// @brief The parameters in use.
+  [[nodiscard]] const MclParams& params() const { return params_; }
+
+ private:
+  void resetToUniformWeights();
+  void resetRecoveryAverages();
+  void updateRecoveryAverages(double log_mean_likelihood);
+  [[nodiscard]] std::size_t kldResampleSize(double recovery_probability, std::uint64_t epoch);
+  void computeEstimate() const;
+
+  MclParams params_;
+  mcl::OdometryNoise noise_;
+  mcl::CounterRng rng_;
+  mcl::LikelihoodFieldModel sensor_;
+  mcl::FreeSpaceSampler free_space_;
+  std::uint64_t epoch_ = 0;  // one per randomised stage call: keys the random numbers
+  std::size_t weighings_since_resample_ = 0;
+
+  std::vector<Pose2D> poses_;
+  std::vector<Pose2D> next_poses_;
+  std::vector<double> log_weights_;  // log of the normalised weights
+  std::vector<double> weights_;
+  std::vector<double> cumulative_;
+  mcl::GuideTable guide_;
+  std::vector<std::size_t> indices_;
+  std::vector<Pose2D> recovery_poses_;
+  tsl::robin_set<std::uint64_t, mcl::KldBinHash> kld_bins_;
+
+  // Running averages of the mean scan likelihood (Probabilistic Robotics p. 258), kept as
+  // logarithms because product-form likelihoods underflow a double.
+  bool have_averages_ = false;
+  double last_recovery_probability_ = 0.0;
+  double log_w_slow_ = 0.0;
+  double log_w_fast_ = 0.0;
+
+  // estimate() is const but computed lazily: clustering costs a hash pass over all
+  // particles, which callers that never look at the estimate should not pay.
+  mutable bool estimate_stale_ = true;
+  mutable PoseEstimate estimate_;
+  mutable mcl::ParticleClusterer clusterer_;
+};
+
+}  // namespace bioloc

@@ -1,0 +1,68 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+namespace bioloc {
+
+/// @brief How the per-beam likelihoods of one scan combine into a particle weight.
+enum class MclSensorModel {
+  /// Product of the beam likelihoods (computed as a sum of logs): the textbook
+  /// likelihood-field model of Probabilistic Robotics, Table 6.3.
+  Product,
+  /// AMCL's ad-hoc weight 1 + sum of pz³ (nav2_amcl likelihood_field), for faithfulness.
+  AmclCube,
+};
+
+/// @brief Parameters of the Monte Carlo Localization baseline.
+///
+/// Defaults are nav2_amcl's (nav2 parameter names in brackets), except kld_z: see
+/// docs/MCL.md for why 2.326 rather than nav2's 0.99 and how to reproduce nav2 exactly.
+/// sigma_hit and likelihood_max_dist describe the LikelihoodGrid the caller builds and
+/// hands to MclLocalizer; they are kept here so one struct holds the whole configuration.
+struct MclParams {
+  double alpha1 = 0.2;  ///< [alpha1] rotation variance from rotation, rad²/rad²
+  double alpha2 = 0.2;  ///< [alpha2] rotation variance from translation, rad²/m²
+  double alpha3 = 0.2;  ///< [alpha3] translation variance from translation, m²/m²
+  double alpha4 = 0.2;  ///< [alpha4] translation variance from rotation, m²/rad²
+
+  std::size_t min_particles = 500;   ///< [min_particles] lower bound of the KLD set size
+  std::size_t max_particles = 2000;  ///< [max_particles] upper bound; also the init size
+  double kld_err = 0.05;             ///< [pf_err] KL distance bound ε of Fox's sampling
+  /// [pf_z] upper standard normal quantile z_{1-δ}; 2.326 = quantile of 0.99
+  /// (kldZFromProbability(0.99)). nav2 passes its 0.99 into the formula unconverted.
+  double kld_z = 2.3263478740408408;
+
+  double z_hit = 0.5;                ///< [z_hit] weight of the Gaussian hit component
+  double z_rand = 0.5;               ///< [z_rand] weight of the uniform 1/range_max component
+  double sigma_hit = 0.2;            ///< [sigma_hit] metres, std dev of the hit Gaussian
+  double likelihood_max_dist = 2.0;  ///< [laser_likelihood_max_dist] metres, distance cap
+  std::size_t max_beams = 60;        ///< [max_beams] beams used per scan (evenly spaced)
+  MclSensorModel sensor_model = MclSensorModel::Product;  ///< how beam likelihoods combine
+
+  std::size_t resample_interval = 1;  ///< [resample_interval] sensor updates per resampling
+  double recovery_alpha_slow = 0.0;   ///< [recovery_alpha_slow] 0 = recovery off (nav2)
+  double recovery_alpha_fast = 0.0;   ///< [recovery_alpha_fast] 0 = recovery off (nav2)
+
+  double update_min_d = 0.25;  ///< [update_min_d] metres moved before an update (driver gate)
+  double update_min_a = 0.2;   ///< [update_min_a] radians turned before an update (driver gate)
+
+  std::uint64_t seed = 0;  ///< seed of the counter-based random numbers (CLI --seed)
+};
+
+/// @brief A named parameter set: "amcl" (the defaults), "augmented" (Augmented MCL
+/// recovery on, alpha_slow 0.001 / alpha_fast 0.1) or "amcl_literal" (nav2 reproduced
+/// bug for bug: kld_z 0.99 and the cube sensor model).
+/// @throws ConfigError for an unknown name.
+[[nodiscard]] MclParams mclPreset(std::string_view name);
+
+/// @brief The names mclPreset() accepts, for help texts.
+[[nodiscard]] std::vector<std::string_view> mclPresetNames();
+
+/// @brief Checks every field's range.
+/// @throws ConfigError naming the first offending field.
+void validateMclParams(const MclParams& params);
+
+}  // namespace bioloc

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <tsl/robin_map.h>
+
+#include "bioloc/core/localizer.hpp"
+#include "bioloc/core/mcl/kld_sampling.hpp"
+#include "bioloc/core/pose2d.hpp"
+
+namespace bioloc::mcl {
+
+/// @brief AMCL's estimate: particles grouped into clusters of connected KLD bins
+/// (26-neighbourhood, heading wrapping around), and the heaviest cluster summarised.
+///
+/// Buffers are reserved for a particle capacity, so clustering up to that many particles
+/// does not allocate.
+class ParticleClusterer {
+ public:
+  /// @brief A clusterer for up to `capacity` particles without reallocation.
+  explicit ParticleClusterer(std::size_t capacity);
+
+  /// @brief The heaviest cluster: weighted mean (circular mean for θ), weighted
+  /// covariance of (x, y, θ) with θ deviations wrapped about that mean, and the cluster's
+  /// share of the total weight as confidence. Weights need not be normalised; they must be
+  /// non-negative with a positive sum. Ties go to the cluster met first in particle order.
+  [[nodiscard]] PoseEstimate heaviestCluster(std::span<const Pose2D> poses,
+                                             std::span<const double> weights);
+
+  /// @brief Number of clusters found by the last heaviestCluster().
+  [[nodiscard]] std::size_t clusterCount() const { return cluster_count_; }
+
+ private:
+  std::uint32_t findRoot(std::uint32_t bin);
+
+  tsl::robin_map<std::uint64_t, std::uint32_t, KldBinHash> bin_index_;  // packed bin -> dense index
+  std::vector<std::uint64_t> bin_keys_;                                 // dense index -> packed bin
+  std::vector<std::uint32_t> parent_;                                   // union-find over bins
+  std::vector<std::uint32_t> particle_bin_;  // particle -> dense bin index
+  std::vector<double> root_weight_;
+  std::size_t cluster_count_ = 0;
+};
+
+}  // namespace bioloc::mcl

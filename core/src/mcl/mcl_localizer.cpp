@@ -1,0 +1,332 @@
+#include "bioloc/core/mcl/mcl_localizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <utility>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "bioloc/core/error.hpp"
+#include "bioloc/core/mcl/kld_sampling.hpp"
+#include "bioloc/core/mcl/systematic_resampler.hpp"
+
+namespace bioloc {
+
+namespace {
+
+using mcl::RngStream;
+
+// Particles per TBB task: a particle costs one motion sample or max_beams grid reads, so
+// a few hundred amortise the scheduling.
+constexpr std::size_t kGrain = 256;
+
+// The fractional part of the golden ratio: the additive recurrence u₀ + j·g (mod 1) keeps
+// every prefix of the KLD size pass spread evenly over the cumulative weights.
+constexpr double kGoldenFraction = 0.6180339887498949;
+
+template <typename Body>
+void forEachParticle(std::size_t n, const Body& body) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                        body(i);
+                      }
+                    });
+}
+
+// log((1 - a)·e^x + a·e^y) without leaving the log domain.
+double logMix(double x, double y, double a) {
+  if (a <= 0.0) {
+    return x;
+  }
+  if (a >= 1.0) {
+    return y;
+  }
+  const double lx = std::log1p(-a) + x;
+  const double ly = std::log(a) + y;
+  const double m = std::max(lx, ly);
+  return m + std::log(std::exp(lx - m) + std::exp(ly - m));
+}
+
+bool finitePose(const Pose2D& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta);
+}
+
+const MclParams& validated(const MclParams& params) {
+  validateMclParams(params);
+  return params;
+}
+
+const LikelihoodGrid& checkedField(const LikelihoodGrid& field) {
+  const GridGeometry& g = field.geometry();
+  if (g.width <= 0 || g.height <= 0 || !(g.resolution > 0.0) ||
+      field.values.cells.size() != g.size()) {
+    throw ConfigError("MCL likelihood field is empty or its cells do not match its geometry");
+  }
+  // A NaN or negative score would poison every weight without any error downstream.
+  const auto in_unit_interval = [](float v) { return v >= 0.0f && v <= 1.0f; };
+  if (!std::all_of(field.values.cells.begin(), field.values.cells.end(), in_unit_interval) ||
+      !in_unit_interval(field.outside_value)) {
+    throw ConfigError("MCL likelihood field holds a value outside [0, 1]");
+  }
+  return field;
+}
+
+}  // namespace
+
+MclLocalizer::MclLocalizer(const LikelihoodGrid& field, const Grid2D<std::uint8_t>& free_mask,
+                           const MclParams& params)
+    : params_(validated(params)),
+      noise_{params.alpha1, params.alpha2, params.alpha3, params.alpha4},
+      rng_(params.seed),
+      sensor_(checkedField(field),
+              {params.z_hit, params.z_rand, params.max_beams, params.sensor_model}),
+      free_space_(free_mask),
+      clusterer_(params.max_particles) {
+  const std::size_t n = params_.max_particles;
+  poses_.reserve(n);
+  next_poses_.reserve(n);
+  log_weights_.reserve(n);
+  weights_.reserve(n);
+  cumulative_.reserve(n);
+  guide_.reserve(n);
+  indices_.reserve(n);
+  recovery_poses_.reserve(n);
+  kld_bins_.reserve(n);
+}
+
+void MclLocalizer::initializeGlobal() {
+  const mcl::StreamDraws draws = rng_.stream(epoch_++, RngStream::InitPose);
+  poses_.resize(params_.max_particles);
+  forEachParticle(poses_.size(), [&](std::size_t i) {
+    const mcl::IndexDraws d = draws.at(i);
+    poses_[i] = free_space_.sample(d.uniform(0), d.uniform(1), d.uniform(2), d.uniform(3));
+  });
+  resetToUniformWeights();
+  resetRecoveryAverages();
+  last_recovery_probability_ = 0.0;
+  weighings_since_resample_ = 0;
+  estimate_stale_ = true;
+}
+
+void MclLocalizer::initializeGaussian(const Pose2D& mean, double sigma_xy, double sigma_theta) {
+  if (!std::isfinite(sigma_xy) || !std::isfinite(sigma_theta) || sigma_xy < 0.0 ||
+      sigma_theta < 0.0) {
+    throw ConfigError("MCL Gaussian initialisation needs finite, non-negative sigmas");
+  }
+  if (!finitePose(mean)) {
+    throw ConfigError("MCL Gaussian initialisation needs a finite mean pose");
+  }
+  const mcl::StreamDraws draws = rng_.stream(epoch_++, RngStream::InitPose);
+  poses_.resize(params_.max_particles);
+  forEachParticle(poses_.size(), [&](std::size_t i) {
+    const mcl::IndexDraws d = draws.at(i);
+    const auto [nx, ny] = d.normalPair(0);
+    poses_[i] = {mean.x + sigma_xy * nx, mean.y + sigma_xy * ny,
+                 normalizeAngle(mean.theta + sigma_theta * d.normal(1))};
+  });
+  resetToUniformWeights();
+  resetRecoveryAverages();
+  last_recovery_probability_ = 0.0;
+  weighings_since_resample_ = 0;
+  estimate_stale_ = true;
+}
+
+void MclLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
+  if (!initialized()) {
+    throw std::logic_error("MclLocalizer::update before initialisation");
+  }
+  predict(motion);
+  if (weigh(scan) && ++weighings_since_resample_ >= params_.resample_interval) {
+    resample();
+  }
+}
+
+void MclLocalizer::predict(const Pose2D& motion) {
+  if (!initialized()) {
+    throw std::logic_error("MclLocalizer::predict before initialisation");
+  }
+  if (!finitePose(motion)) {
+    throw ConfigError("MCL odometry motion must be finite");
+  }
+  const mcl::StreamDraws draws = rng_.stream(epoch_++, RngStream::Motion);
+  const mcl::OdometryIncrement inc = mcl::decomposeOdometry(motion);
+  const mcl::OdometryNoiseStd sd = mcl::odometryNoiseStd(inc, noise_);
+  forEachParticle(poses_.size(), [&](std::size_t i) {
+    const mcl::IndexDraws d = draws.at(i);
+    const auto [n_rot1, n_trans] = d.normalPair(0);
+    const double n_rot2 = d.normal(1);
+    poses_[i] = mcl::applyOdometrySample(poses_[i], inc, sd, n_rot1, n_trans, n_rot2);
+  });
+  estimate_stale_ = true;
+}
+
+bool MclLocalizer::weigh(const LaserScan& scan) {
+  if (!initialized()) {
+    throw std::logic_error("MclLocalizer::weigh before initialisation");
+  }
+  if (sensor_.setScan(scan) == 0) {
+    return false;
+  }
+  const std::size_t n = poses_.size();
+  forEachParticle(n, [&](std::size_t i) { log_weights_[i] += sensor_.logLikelihood(poses_[i]); });
+  estimate_stale_ = true;
+
+  const double max_log = *std::max_element(log_weights_.begin(), log_weights_.end());
+  if (!std::isfinite(max_log)) {
+    // Every particle explains the scan with probability zero: no information, as AMCL's
+    // zero-total branch.
+    resetToUniformWeights();
+    return true;
+  }
+  double sum = 0.0;  // serial, in index order: deterministic
+  for (std::size_t i = 0; i < n; ++i) {
+    sum += std::exp(log_weights_[i] - max_log);
+  }
+  const double log_total = max_log + std::log(sum);
+  for (std::size_t i = 0; i < n; ++i) {
+    log_weights_[i] -= log_total;
+    weights_[i] = std::exp(log_weights_[i]);
+  }
+  // The prior weights summed to one, so the total is the prior-weighted mean likelihood.
+  updateRecoveryAverages(log_total);
+  return true;
+}
+
+void MclLocalizer::resample() {
+  if (!initialized()) {
+    throw std::logic_error("MclLocalizer::resample before initialisation");
+  }
+  const std::uint64_t e = epoch_++;
+  cumulative_.resize(weights_.size());
+  std::partial_sum(weights_.begin(), weights_.end(), cumulative_.begin());
+  guide_.build(cumulative_);
+
+  const double w_diff = recoveryProbability();
+  last_recovery_probability_ = w_diff;
+  const std::size_t n_new = kldResampleSize(w_diff, e);
+  const std::size_t n_random = recovery_poses_.size();
+  const std::size_t n_drawn = n_new - n_random;
+
+  indices_.resize(n_drawn);
+  mcl::systematicResample(cumulative_, n_drawn,
+                          rng_.stream(e, RngStream::ResampleDraw).at(0).uniform(0), indices_);
+  next_poses_.resize(n_new);
+  for (std::size_t j = 0; j < n_drawn; ++j) {
+    next_poses_[j] = poses_[indices_[j]];
+  }
+  std::copy(recovery_poses_.begin(), recovery_poses_.end(),
+            next_poses_.begin() + static_cast<std::ptrdiff_t>(n_drawn));
+  std::swap(poses_, next_poses_);
+
+  resetToUniformWeights();
+  // AMCL resets the averages after injecting, "to avoid spiraling off into complete
+  // randomness".
+  if (w_diff > 0.0) {
+    resetRecoveryAverages();
+  }
+  weighings_since_resample_ = 0;
+  estimate_stale_ = true;
+}
+
+std::size_t MclLocalizer::kldResampleSize(double recovery_probability, std::uint64_t e) {
+  // AMCL's loop: draw particles one by one and stop once the count exceeds the KLD bound
+  // of the bins the new set occupies. Only the count is kept; the set itself is then drawn
+  // by systematic resampling, which cannot stop early without bias.
+  kld_bins_.clear();
+  recovery_poses_.clear();
+  const mcl::StreamDraws coins = rng_.stream(e, RngStream::RecoveryCoin);
+  const mcl::StreamDraws random_poses = rng_.stream(e, RngStream::RecoveryPose);
+  const double u0 = rng_.stream(e, RngStream::ResampleSize).at(0).uniform(0);
+  std::size_t bins_at_bound = 0;  // the bound only changes when the bin count does
+  std::size_t bound = params_.max_particles;
+  std::size_t n = 0;
+  while (n < params_.max_particles) {
+    const std::size_t j = n;
+    Pose2D pose;
+    if (recovery_probability > 0.0 && coins.at(j).uniform(0) < recovery_probability) {
+      const mcl::IndexDraws d = random_poses.at(j);
+      pose = free_space_.sample(d.uniform(0), d.uniform(1), d.uniform(2), d.uniform(3));
+      recovery_poses_.push_back(pose);
+    } else {
+      double u = u0 + static_cast<double>(j) * kGoldenFraction;
+      u -= std::floor(u);
+      pose = poses_[guide_.draw(u)];
+    }
+    kld_bins_.insert(mcl::kldBinKey(pose));
+    ++n;
+    if (kld_bins_.size() != bins_at_bound) {
+      bins_at_bound = kld_bins_.size();
+      bound = mcl::kldSampleBound(bins_at_bound, params_.kld_err, params_.kld_z,
+                                  params_.min_particles, params_.max_particles);
+    }
+    if (n > bound) {
+      break;
+    }
+  }
+  return n;
+}
+
+void MclLocalizer::resetToUniformWeights() {
+  const std::size_t n = poses_.size();
+  log_weights_.assign(n, -std::log(static_cast<double>(n)));
+  weights_.assign(n, 1.0 / static_cast<double>(n));
+}
+
+void MclLocalizer::resetRecoveryAverages() {
+  have_averages_ = false;
+  log_w_slow_ = 0.0;
+  log_w_fast_ = 0.0;
+}
+
+void MclLocalizer::updateRecoveryAverages(double log_mean_likelihood) {
+  if (params_.recovery_alpha_slow == 0.0 && params_.recovery_alpha_fast == 0.0) {
+    return;
+  }
+  if (!have_averages_) {
+    // AMCL seeds both averages with the first mean it sees.
+    log_w_slow_ = log_w_fast_ = log_mean_likelihood;
+    have_averages_ = true;
+    return;
+  }
+  log_w_slow_ = logMix(log_w_slow_, log_mean_likelihood, params_.recovery_alpha_slow);
+  log_w_fast_ = logMix(log_w_fast_, log_mean_likelihood, params_.recovery_alpha_fast);
+}
+
+double MclLocalizer::recoveryProbability() const {
+  if (!have_averages_) {
+    return 0.0;
+  }
+  return std::max(0.0, 1.0 - std::exp(log_w_fast_ - log_w_slow_));
+}
+
+void MclLocalizer::computeEstimate() const {
+  estimate_ = clusterer_.heaviestCluster(poses_, weights_);
+  estimate_stale_ = false;
+}
+
+PoseEstimate MclLocalizer::estimate() const {
+  if (!initialized()) {
+    return PoseEstimate{Pose2D{}, Eigen::Matrix3d::Identity(), 0.0};
+  }
+  if (estimate_stale_) {
+    computeEstimate();
+  }
+  return estimate_;
+}
+
+std::size_t MclLocalizer::clusterCount() const {
+  if (!initialized()) {
+    return 0;
+  }
+  if (estimate_stale_) {
+    computeEstimate();
+  }
+  return clusterer_.clusterCount();
+}
+
+}  // namespace bioloc
