@@ -5,3 +5,5 @@ add_executable(bioloc ${app_sources})
 target_link_libraries(bioloc PRIVATE bioloc_frontend bioloc_maps bioloc_core CLI11::CLI11
                                      nlohmann_json::nlohmann_json)
 bioloc_set_warnings(bioloc)
+# compare draws its figures with the repository's plotting script.
+target_compile_definitions(bioloc PRIVATE BIOLOC_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

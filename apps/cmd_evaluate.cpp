@@ -11,9 +11,9 @@
 #include "bioloc/core/error.hpp"
 #include "bioloc/core/evaluation.hpp"
 #include "bioloc/frontend/case_directory.hpp"
+#include "bioloc/frontend/evaluation_json.hpp"
 #include "bioloc/frontend/tum_io.hpp"
 #include "command_registry.hpp"
-#include "evaluation_json.hpp"
 
 namespace bioloc::cli {
 namespace {

@@ -39,6 +39,8 @@ void registerSimulate(CLI::App& app, CommandRegistry& registry);
 void registerLocalize(CLI::App& app, CommandRegistry& registry);
 /// @brief `bioloc evaluate --estimate EST.tum --groundtruth GT.tum [--meta META.json]`.
 void registerEvaluate(CLI::App& app, CommandRegistry& registry);
+/// @brief `bioloc compare --case DIR [--methods posecell,mcl] [--runs K] --output DIR`.
+void registerCompare(CLI::App& app, CommandRegistry& registry);
 /// @brief `bioloc map --log LOG --poses truepos|laser|GT.tum --resolution R --output DIR`.
 void registerMap(CLI::App& app, CommandRegistry& registry);
 /// @brief `bioloc convert radish CORRECTED.log[.gz] --output DIR [--kidnap N]`.

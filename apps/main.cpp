@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   bioloc::cli::registerSimulate(app, registry);
   bioloc::cli::registerLocalize(app, registry);
   bioloc::cli::registerEvaluate(app, registry);
+  bioloc::cli::registerCompare(app, registry);
   bioloc::cli::registerMap(app, registry);
   bioloc::cli::registerConvert(app, registry);
 

@@ -1,22 +1,15 @@
 #!/usr/bin/env bash
-# Builds bioloc and runs both localizers on the bundled cases, printing accuracy tables.
+# Builds bioloc and compares both localizers on the bundled cases: a simulated maze and
+# the real Radish Freiburg 079 log. Prints the paper's Table I layout for each; results
+# and figures go to build/demo/<case>/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/build.sh > build-demo.log 2>&1 || { cat build-demo.log; exit 1; }
-bioloc=build/apps/bioloc
-out=build/demo
-mkdir -p "$out"
-
-for case in data/sim-maze-tracking data/fr079-tracking; do
-  [ -d "$case" ] || continue
-  name=$(basename "$case")
-  echo
-  echo "=== $name ==="
-  "$bioloc" info "$case" | sed -n '1,4p'
-  for method in posecell mcl; do
-    echo
-    "$bioloc" localize --case "$case" --method "$method" --output "$out/$name-$method.tum" --quiet
-    "$bioloc" evaluate --estimate "$out/$name-$method.tum" --groundtruth "$case/groundtruth.tum" \
-      --meta "$case/meta.json"
-  done
+if ! bash scripts/build.sh > build-demo.log 2>&1; then
+  cat build-demo.log
+  exit 1
+fi
+for case in sim-maze-tracking fr079-tracking; do
+  build/apps/bioloc compare --case "data/$case" --methods posecell,mcl --output "build/demo/$case"
 done
+echo
+echo "Figures and results.json: build/demo/<case>/"

@@ -4,7 +4,7 @@
 
 #include "bioloc/core/evaluation.hpp"
 
-namespace bioloc::cli {
+namespace bioloc {
 
 /// @brief The evaluation as the documented JSON (docs/EVALUATION.md), SI units.
 inline nlohmann::json statisticsToJson(const ErrorStatistics& s) {
@@ -37,4 +37,4 @@ inline nlohmann::json evaluationToJson(const EvaluationReport& r) {
           {"unmatched", r.unmatched}};
 }
 
-}  // namespace bioloc::cli
+}  // namespace bioloc

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "bioloc/core/evaluation.hpp"
+#include "bioloc/frontend/localization_run.hpp"
+
+namespace bioloc {
+
+/// @brief A comparison study on one case directory: each method, K seeded runs.
+struct ComparisonOptions {
+  std::vector<std::string> methods{"posecell", "mcl"};
+  int runs = 1;                  ///< seeded runs per method
+  std::uint64_t first_seed = 1;  ///< run r uses seed first_seed + r
+  LocalizationConfig config;     ///< parameters of both methods
+  EvaluationParams evaluation;
+  bool global = false;  ///< ignore the case's initial pose
+  /// Called during each run: method, run index (0-based), runs, progress.
+  std::function<void(const std::string&, int, int, const RunProgress&)> progress;
+};
+
+/// @brief One run of one method: where its outputs went, how it scored, what it cost.
+struct MethodRun {
+  std::string method;
+  int run = 0;
+  std::uint64_t seed = 0;
+  std::filesystem::path estimate;  ///< the TUM trajectory written
+  std::filesystem::path errors;    ///< per-pose errors, CSV (stamp,dx,dy,dyaw,dist)
+  EvaluationReport report;
+  LocalizationRunResult cost;  ///< trajectory moved out; counts and timings kept
+};
+
+/// @brief Run the study; writes <method>-run<r>.tum and -errors.csv per run into out_dir.
+std::vector<MethodRun> runComparison(const std::filesystem::path& case_dir,
+                                     const std::filesystem::path& out_dir,
+                                     const ComparisonOptions& options);
+
+/// @brief Mean of the Table-I statistics of a method's runs (whole run).
+ErrorStatistics meanStatistics(const std::vector<MethodRun>& runs, const std::string& method,
+                               bool after_convergence);
+
+/// @brief results.json: the case, the parameters, every run and the per-method means.
+void writeComparisonJson(const std::filesystem::path& path, const std::filesystem::path& case_dir,
+                         const ComparisonOptions& options, const std::vector<MethodRun>& runs);
+
+/// @brief results.csv: one row per run with the Table-I columns and costs.
+void writeComparisonCsv(const std::filesystem::path& path, const std::vector<MethodRun>& runs);
+
+}  // namespace bioloc

@@ -1,0 +1,173 @@
+#include "bioloc/frontend/comparison_study.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "bioloc/core/error.hpp"
+#include "bioloc/frontend/case_directory.hpp"
+#include "bioloc/frontend/evaluation_json.hpp"
+#include "bioloc/frontend/tum_io.hpp"
+#include "bioloc/maps/ros_map_io.hpp"
+
+namespace bioloc {
+namespace {
+
+namespace fs = std::filesystem;
+
+void writeErrorsCsv(const fs::path& path, const std::vector<PoseError>& errors) {
+  std::ofstream out(path);
+  out << "stamp,dx,dy,dyaw,dist\n";
+  char line[160];
+  for (const PoseError& e : errors) {
+    std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%.6f,%.6f\n", e.stamp, e.dx, e.dy, e.dyaw,
+                  e.dist);
+    out << line;
+  }
+  if (!out) throw InputError(path.string(), "cannot write");
+}
+
+nlohmann::json costToJson(const LocalizationRunResult& c) {
+  const double updates = static_cast<double>(c.updates);
+  return {{"scans", c.scans},
+          {"updates", c.updates},
+          {"wall_s", c.wall_seconds},
+          {"setup_s", c.setup_seconds},
+          {"update_s", c.update_seconds},
+          {"ms_per_update", c.updates > 0 ? 1e3 * c.update_seconds / updates : 0.0},
+          {"scans_per_s", c.wall_seconds > 0 ? static_cast<double>(c.scans) / c.wall_seconds : 0.0},
+          {"reinitializations", c.reinitializations}};
+}
+
+}  // namespace
+
+std::vector<MethodRun> runComparison(const fs::path& case_dir, const fs::path& out_dir,
+                                     const ComparisonOptions& options) {
+  if (options.runs < 1) throw ConfigError("--runs must be at least 1");
+  const CaseDirectory dir{case_dir};
+  const CaseMeta meta = readCaseMeta(dir.meta());
+  const Trajectory truth = readTum(dir.groundTruth());
+  const OccupancyGrid map = loadRosMap(dir.mapYaml());
+  fs::create_directories(out_dir);
+
+  std::vector<MethodRun> runs;
+  for (const std::string& method : options.methods) {
+    for (int r = 0; r < options.runs; ++r) {
+      LocalizationRunOptions run;
+      run.method = parseLocalizationMethod(method);
+      run.config = options.config;
+      const std::uint64_t seed = options.first_seed + static_cast<std::uint64_t>(r);
+      run.config.mcl.seed = seed;
+      run.config.posecell.network.seed = seed;
+      if (!options.global) run.initial_pose = meta.initial_pose;
+      if (meta.initial_sigma) run.initial_sigma = *meta.initial_sigma;
+      if (options.progress) {
+        run.progress = [&options, &method, r](const RunProgress& p) {
+          options.progress(method, r, options.runs, p);
+        };
+      }
+      MethodRun m;
+      m.method = method;
+      m.run = r;
+      m.seed = seed;
+      m.cost = runLocalization(map, dir.runLog(), run);
+      const std::string stem = method + "-run" + std::to_string(r + 1);
+      m.estimate = out_dir / (stem + ".tum");
+      m.errors = out_dir / (stem + "-errors.csv");
+      writeTum(m.estimate, m.cost.trajectory);
+      // Score the file as written, so `bioloc evaluate` on it reproduces these numbers.
+      m.report = evaluate(readTum(m.estimate), truth, meta.kidnaps, options.evaluation);
+      writeErrorsCsv(m.errors, m.report.errors);
+      m.cost.trajectory.clear();
+      m.cost.trajectory.shrink_to_fit();
+      runs.push_back(std::move(m));
+    }
+  }
+  return runs;
+}
+
+ErrorStatistics meanStatistics(const std::vector<MethodRun>& runs, const std::string& method,
+                               bool after_convergence) {
+  ErrorStatistics mean;
+  int count = 0;
+  for (const MethodRun& r : runs) {
+    if (r.method != method) continue;
+    const ErrorStatistics& s = after_convergence ? r.report.after_convergence : r.report.whole_run;
+    if (s.n == 0) continue;
+    mean.n += s.n;
+    mean.mean_abs_dx += s.mean_abs_dx;
+    mean.mean_abs_dy += s.mean_abs_dy;
+    mean.mean_dist += s.mean_dist;
+    mean.rmse_dist += s.rmse_dist;
+    mean.mean_abs_dyaw += s.mean_abs_dyaw;
+    mean.max_dist = std::max(mean.max_dist, s.max_dist);
+    mean.frac_below_thr += s.frac_below_thr;
+    ++count;
+  }
+  if (count == 0) return {};
+  const double k = count;
+  mean.mean_abs_dx /= k;
+  mean.mean_abs_dy /= k;
+  mean.mean_dist /= k;
+  mean.rmse_dist /= k;
+  mean.mean_abs_dyaw /= k;
+  mean.frac_below_thr /= k;
+  return mean;
+}
+
+void writeComparisonJson(const fs::path& path, const fs::path& case_dir,
+                         const ComparisonOptions& options, const std::vector<MethodRun>& runs) {
+  nlohmann::json methods = nlohmann::json::object();
+  for (const std::string& method : options.methods) {
+    nlohmann::json list = nlohmann::json::array();
+    double ms = 0.0;
+    int n = 0;
+    for (const MethodRun& r : runs) {
+      if (r.method != method) continue;
+      nlohmann::json j = evaluationToJson(r.report);
+      j["run"] = r.run + 1;
+      j["seed"] = r.seed;
+      j["estimate"] = r.estimate.filename().string();
+      j["cost"] = costToJson(r.cost);
+      ms += j["cost"]["ms_per_update"].get<double>();
+      ++n;
+      list.push_back(j);
+    }
+    methods[method] = {
+        {"runs", list},
+        {"mean_whole_run", statisticsToJson(meanStatistics(runs, method, false))},
+        {"mean_after_convergence", statisticsToJson(meanStatistics(runs, method, true))},
+        {"mean_ms_per_update", n > 0 ? ms / n : 0.0}};
+  }
+  const nlohmann::json j = {{"case", case_dir.string()},
+                            {"runs_per_method", options.runs},
+                            {"first_seed", options.first_seed},
+                            {"global", options.global},
+                            {"methods", methods}};
+  std::ofstream out(path);
+  out << j.dump(2) << '\n';
+  if (!out) throw InputError(path.string(), "cannot write");
+}
+
+void writeComparisonCsv(const fs::path& path, const std::vector<MethodRun>& runs) {
+  std::ofstream out(path);
+  out << "method,run,seed,n,mean_abs_dx,mean_abs_dy,mean_dist,rmse_dist,mean_abs_dyaw_rad,"
+         "max_dist,frac_below_thr,converged,time_to_converge_s,ms_per_update,scans_per_s\n";
+  char line[512];
+  for (const MethodRun& r : runs) {
+    const ErrorStatistics& s = r.report.whole_run;
+    const double updates = static_cast<double>(r.cost.updates);
+    std::snprintf(
+        line, sizeof line, "%s,%d,%llu,%zu,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%d,%s,%.4f,%.1f\n",
+        r.method.c_str(), r.run + 1, static_cast<unsigned long long>(r.seed), s.n, s.mean_abs_dx,
+        s.mean_abs_dy, s.mean_dist, s.rmse_dist, s.mean_abs_dyaw, s.max_dist, s.frac_below_thr,
+        r.report.converged ? 1 : 0,
+        r.report.time_to_converge ? std::to_string(*r.report.time_to_converge).c_str() : "",
+        r.cost.updates > 0 ? 1e3 * r.cost.update_seconds / updates : 0.0,
+        r.cost.wall_seconds > 0 ? static_cast<double>(r.cost.scans) / r.cost.wall_seconds : 0.0);
+    out << line;
+  }
+  if (!out) throw InputError(path.string(), "cannot write");
+}
+
+}  // namespace bioloc
