@@ -1,0 +1,19 @@
+#pragma once
+
+#include "bioloc/core/posecell/axis_pass.hpp"
+#include "bioloc/core/posecell/brick_field.hpp"
+
+namespace bioloc::posecell {
+
+/// @brief Global inhibition (eq. 7): PC -= min(PC, threshold) in every cell. Bricks left
+/// all zero are dropped.
+void inhibitGlobally(BrickField& field, float threshold, PassWorkspace& workspace);
+
+/// @brief Scales the activity to sum 1 (sum taken in a fixed order). Returns the sum
+/// before scaling; a field summing to 0 (or not finite) is cleared.
+double normalizeActivity(BrickField& field);
+
+/// @brief Sets cells below fraction * max to 0 and drops bricks left all zero.
+void pruneActivity(BrickField& field, float fraction, PassWorkspace& workspace);
+
+}  // namespace bioloc::posecell

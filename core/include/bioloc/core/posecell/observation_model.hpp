@@ -1,0 +1,79 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "bioloc/core/laser_scan.hpp"
+#include "bioloc/core/likelihood_grid.hpp"
+#include "bioloc/core/posecell/brick_field.hpp"
+
+namespace bioloc::posecell {
+
+/// @brief Indices of the beams an update uses: the valid ones, evenly subsampled to at
+/// most max_beams (0 = no limit). Beam k of m taken from n valid is valid[floor((k + 1/2)
+/// n / m)]. Writes into `out` (reused, so no allocation once warm).
+void selectBeams(const LaserScan& scan, std::size_t max_beams, std::vector<std::size_t>& out);
+
+/// @brief What one observation update did.
+struct ObservationOutcome {
+  std::size_t beams = 0;        ///< beams used (0: the scan had none, activity unchanged)
+  double max_likelihood = 0.0;  ///< largest p over the active cells (mean over beams)
+  bool activity_died = false;   ///< no active cell matched at all (max p == 0)
+};
+
+/// @brief The observation update (eqs. 4-5) against a precomputed LikelihoodGrid.
+///
+/// For each active cell, p = mean over the used beams of the grid value at the beam
+/// endpoint of (cell centre pose) + scan.sensor_offset + beam, then PC *= (p / max p)^gamma
+/// with max p over the active cells (normalizing first, so the power cannot underflow
+/// the whole network). Endpoint offsets are tabulated per theta layer once per scan, so
+/// one cell costs one grid read per beam. When k_xy is a whole multiple of the grid
+/// resolution (the usual case: 0.1 m cells, 0.05 m map) the offsets are integer offsets
+/// into a copy of the grid padded with its outside value, exact and branch-free;
+/// otherwise each read computes its grid cell, with bounds checks. The grid's geometry
+/// may differ from the cells': it is read by world position.
+class ObservationModel {
+ public:
+  ObservationModel() = default;
+  /// @brief A model reading `grid` (copied) for the given network.
+  ObservationModel(const LikelihoodGrid& grid, const PoseCellGeometry& cells);
+
+  /// @brief Weighs `field` by the scan (see the class comment).
+  ObservationOutcome apply(const LaserScan& scan, double gamma, std::size_t max_beams,
+                           BrickField& field);
+
+  /// @brief Whether reads use the padded integer-offset path.
+  [[nodiscard]] bool usesIntegerOffsets() const { return ratio_ > 0; }
+
+ private:
+  void prepareScan(const LaserScan& scan, std::size_t max_beams);
+  void ensurePadding(double reach_m);
+  void buildOffsets(const BrickField& field);
+  float cellSum(int ix, int iy, int itheta) const;
+  void rowSums(int ix0, int iy, int itheta, float* sums) const;
+
+  LikelihoodGrid grid_;
+  PoseCellGeometry cells_;
+  int ratio_ = 0;  // k_xy / resolution when whole (and origins agree), else 0
+  // Padded copy for the integer path.
+  std::vector<float> padded_;
+  int pad_ = -1;
+  int padded_width_ = 0;
+  // Per scan.
+  std::vector<std::size_t> beams_;
+  std::vector<double> end_x_;  // beam endpoints in the robot frame, metres
+  std::vector<double> end_y_;
+  std::vector<std::uint8_t> layer_needed_;
+  std::vector<std::int32_t> offsets_;  // integer path: layer x beam
+  std::vector<double> grid_dx_;        // general path: layer x beam, grid cells
+  std::vector<double> grid_dy_;
+  std::vector<double> layer_cos_;
+  std::vector<double> layer_sin_;
+  // Per update.
+  std::vector<float> sums_;  // per active cell: sum over beams
+  std::vector<float> brick_max_;
+  std::vector<std::uint8_t> keep_;
+};
+
+}  // namespace bioloc::posecell

@@ -1,0 +1,98 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bioloc/core/grid.hpp"
+#include "bioloc/core/laser_scan.hpp"
+#include "bioloc/core/likelihood_grid.hpp"
+#include "bioloc/core/localizer.hpp"
+#include "bioloc/core/posecell/pose_cell_network.hpp"
+#include "bioloc/core/posecell/pose_cell_params.hpp"
+#include "bioloc/core/posecell/scan_refiner.hpp"
+
+namespace bioloc {
+
+/// @brief A global re-initialization because all activity died.
+struct ReinitializationEvent {
+  std::size_t update = 0;  ///< 1-based update() call it happened in
+  std::string reason;      ///< e.g. "the scan matched nowhere"
+};
+
+/// @brief Localizer on the pose-cell network (the paper's method), with optional sub-cell
+/// refinement of the output.
+///
+/// update() runs path integration, observation, excitation, inhibition, global
+/// inhibition, normalization, pruning and the packet estimate, then (when enabled) refines
+/// the packet centroid by Gauss-Newton on the refinement field. The refined pose is output
+/// only; the cells never see it. If all activity dies the network re-initializes over the
+/// free space and the event is counted (the CLI reports it). An update() before any
+/// initialization starts globally.
+class PoseCellLocalizer final : public Localizer {
+ public:
+  /// @brief observation_grid: what eqs. 4-5 read (the likelihood field by default, the
+  /// occupancy 2x2-max grid in the paper preset); refinement_field: the smooth field the
+  /// refinement reads; free_mask: nonzero = free (for global starts). All are copied.
+  /// Throws ConfigError for bad parameters or a mask without free space in the network.
+  PoseCellLocalizer(const LikelihoodGrid& observation_grid, const LikelihoodGrid& refinement_field,
+                    const Grid2D<std::uint8_t>& free_mask, const PoseCellParams& params);
+
+  void initializeGlobal() override;
+  void initializeGaussian(const Pose2D& mean, double sigma_xy, double sigma_theta) override;
+  void update(const Pose2D& motion, const LaserScan& scan) override;
+  /// @brief The output pose: refined when refinement is on and was accepted, else the
+  /// packet centroid.
+  [[nodiscard]] PoseEstimate estimate() const override;
+
+  /// @brief The packet centroid, never refined.
+  [[nodiscard]] PoseEstimate rawEstimate() const;
+  /// @brief Whether the last update's refinement was accepted.
+  [[nodiscard]] bool refinementAccepted() const { return refinement_.accepted; }
+  /// @brief Details of the last refinement.
+  [[nodiscard]] const posecell::RefinementResult& lastRefinement() const { return refinement_; }
+
+  /// @brief Adds energy at a pose, split over the 2x2x2 surrounding cells (for the local
+  /// view cells). Takes effect from the next update().
+  void inject(const Pose2D& pose, double energy);
+
+  /// @brief How many times the activity died (and, with reinitialize_when_dead, was spread
+  /// over the free space again).
+  [[nodiscard]] std::size_t reinitializations() const { return reinitializations_; }
+  /// @brief The most recent re-initialization, if any.
+  [[nodiscard]] const std::optional<ReinitializationEvent>& lastReinitialization() const {
+    return last_reinitialization_;
+  }
+  /// @brief update() calls so far.
+  [[nodiscard]] std::size_t updateCount() const { return updates_; }
+  /// @brief Stage timings of the last update (refinement included).
+  [[nodiscard]] const PoseCellStageTimings& lastTimings() const { return timings_; }
+  /// @brief Active cells after the last update.
+  [[nodiscard]] std::size_t activeCellCount() const { return network_.activeCellCount(); }
+  /// @brief Free cells of the network at one heading (what a global start fills per layer).
+  [[nodiscard]] std::size_t freeCellCount() const { return free_count_; }
+  /// @brief The network itself.
+  [[nodiscard]] const PoseCellNetwork& network() const { return network_; }
+
+ private:
+  void reinitialize(const char* reason);
+  void refreshEstimate();
+
+  PoseCellNetwork network_;
+  posecell::ScanRefiner refiner_;
+  std::vector<std::uint8_t> free_cells_;
+  std::size_t free_count_ = 0;
+  bool initialized_ = false;
+  bool dead_ = false;  // empty and left so (reinitialize_when_dead off)
+  std::size_t updates_ = 0;
+  std::size_t reinitializations_ = 0;
+  std::optional<ReinitializationEvent> last_reinitialization_;
+  PoseEstimate raw_;
+  PoseEstimate output_;
+  posecell::RefinementResult refinement_;
+  PoseCellStageTimings timings_;
+};
+
+}  // namespace bioloc

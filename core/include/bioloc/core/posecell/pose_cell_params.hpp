@@ -1,0 +1,83 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+namespace bioloc {
+
+/// @brief Every constant of the pose-cell network and its localizer, with units.
+///
+/// Defaults are provisional: a sweep on the simulated cases sets them (docs/POSECELL.md).
+/// "Per step" means per accepted scan (one update() call).
+struct PoseCellParams {
+  /// @brief Cell edge in x and y (k_xy), metres.
+  double cell_size_xy = 0.1;
+  /// @brief Requested cell size in theta (k_theta), radians. The network uses
+  /// N_theta = round(2 pi / cell_size_theta) bins, so the effective size is 2 pi / N_theta.
+  double cell_size_theta = 0.087266462599716474;  // 5 degrees
+
+  /// @brief Gaussian initialization: number of sampled cells n, each given energy 1/n.
+  std::size_t init_samples = 1000;
+  /// @brief Seed of the Gaussian initialization's random generator (deterministic runs).
+  std::uint64_t seed = 1;
+
+  /// @brief Sharpening exponent gamma of the observation update PC *= (p / max p)^gamma.
+  /// 1 is the paper's eq. 4 (up to the global factor that normalization removes).
+  double observation_gamma = 10.0;
+  /// @brief At most this many valid beams per scan (evenly subsampled); 0 means all.
+  std::size_t max_beams = 90;
+
+  /// @brief Local excitation sigma in x and y, metres per step (the motion-noise model).
+  double excitation_sigma_xy = 0.1;
+  /// @brief Local excitation sigma in theta, radians per step.
+  double excitation_sigma_theta = 0.06;
+  /// @brief Local excitation coefficient s_e: PC += s_e * (G_e * PC), G_e summing to 1.
+  double excitation_coefficient = 1.0;
+
+  /// @brief Local inhibition sigma in x and y, metres.
+  double inhibition_sigma_xy = 0.2;
+  /// @brief Local inhibition sigma in theta, radians.
+  double inhibition_sigma_theta = 0.12;
+  /// @brief Local inhibition coefficient s_i: PC = max(0, PC - s_i * (G_i * PC)).
+  double inhibition_coefficient = 0.3;
+
+  /// @brief Global inhibition (eq. 7) PC -= min(PC, s_g). When relative, s_g is this
+  /// fraction of the current maximum activity; otherwise it is this absolute activity
+  /// (the paper's constant, meaningful only for activity normalized to sum 1).
+  double global_inhibition = 0.02;
+  /// @brief Whether global_inhibition is a fraction of the maximum (true) or absolute.
+  bool global_inhibition_relative = true;
+
+  /// @brief After normalization, cells below this fraction of the maximum are dropped.
+  double prune_fraction = 1e-3;
+  /// @brief Packets (connected components) are formed by the cells at or above this
+  /// fraction of the maximum; cells below it count towards no packet.
+  double packet_threshold_fraction = 0.02;
+  /// @brief Gaussian kernels are truncated at this many sigmas.
+  double kernel_truncation_sigmas = 3.0;
+
+  /// @brief Sub-cell refinement of the packet centroid by Gauss-Newton on the refinement
+  /// field (beyond the paper; output only, never fed back into the cells).
+  bool refinement = true;
+  /// @brief Gauss-Newton iterations of the refinement.
+  int refinement_iterations = 5;
+  /// @brief A refined pose farther than this from the centroid is rejected, metres.
+  double refinement_gate_xy = 0.3;
+  /// @brief A refined pose turned more than this from the centroid is rejected, radians.
+  double refinement_gate_theta = 0.15;
+
+  /// @brief When all activity dies, spread it over the free space again (and count it).
+  /// Off: the network stays empty and the estimate keeps its last value.
+  bool reinitialize_when_dead = true;
+};
+
+/// @brief Throws ConfigError naming the first parameter outside its valid range.
+void validate(const PoseCellParams& params);
+
+/// @brief A named parameter set: "default" (sharpened, relative inhibition, refinement) or
+/// "paper" (gamma = 1, the paper's kernels and absolute global inhibition, no refinement).
+/// Throws ConfigError for any other name.
+[[nodiscard]] PoseCellParams poseCellPreset(std::string_view name);
+
+}  // namespace bioloc

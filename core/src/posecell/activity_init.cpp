@@ -1,0 +1,113 @@
+#include "bioloc/core/posecell/activity_init.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "bioloc/core/posecell/activity_ops.hpp"
+
+namespace bioloc::posecell {
+
+std::vector<std::uint8_t> freeCells(const PoseCellGeometry& geometry,
+                                    const Grid2D<std::uint8_t>& free_mask) {
+  std::vector<std::uint8_t> free(static_cast<std::size_t>(geometry.nx) * geometry.ny, 0);
+  const GridGeometry& mg = free_mask.geometry;
+  for (int iy = 0; iy < geometry.ny; ++iy) {
+    for (int ix = 0; ix < geometry.nx; ++ix) {
+      const CellIndex c = mg.worldToCell(geometry.centerX(ix), geometry.centerY(iy));
+      if (mg.contains(c) && free_mask.cells[mg.offset(c)] != 0) {
+        free[static_cast<std::size_t>(iy) * geometry.nx + ix] = 1;
+      }
+    }
+  }
+  return free;
+}
+
+void initializeGaussianActivity(BrickField& field, const Pose2D& mean, double sigma_xy,
+                                double sigma_theta, std::size_t samples, std::uint64_t seed) {
+  field.clear();
+  const PoseCellGeometry& g = field.geometry();
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const auto energy = static_cast<float>(1.0 / static_cast<double>(samples));
+  for (std::size_t k = 0; k < samples; ++k) {
+    const Pose2D p{mean.x + sigma_xy * unit(rng), mean.y + sigma_xy * unit(rng),
+                   mean.theta + sigma_theta * unit(rng)};
+    const CellIndex3 c = g.cellOf(p);
+    field.addValue(c.ix, c.iy, c.itheta, energy);
+  }
+  normalizeActivity(field);
+}
+
+std::size_t initializeUniformActivity(BrickField& field, const std::vector<std::uint8_t>& free) {
+  field.clear();
+  const PoseCellGeometry& g = field.geometry();
+  std::size_t free_xy = 0;
+  std::vector<std::uint32_t> ids;
+  std::vector<std::uint8_t> column(static_cast<std::size_t>(field.bricksX()) * field.bricksY(), 0);
+  for (int iy = 0; iy < g.ny; ++iy) {
+    for (int ix = 0; ix < g.nx; ++ix) {
+      if (free[static_cast<std::size_t>(iy) * g.nx + ix] == 0) continue;
+      ++free_xy;
+      column[static_cast<std::size_t>(iy >> kBrickShift) * field.bricksX() + (ix >> kBrickShift)] =
+          1;
+    }
+  }
+  if (free_xy == 0) return 0;
+  for (int bt = 0; bt < field.bricksTheta(); ++bt) {
+    for (int by = 0; by < field.bricksY(); ++by) {
+      for (int bx = 0; bx < field.bricksX(); ++bx) {
+        if (column[static_cast<std::size_t>(by) * field.bricksX() + bx] != 0) {
+          ids.push_back(field.brickId(bx, by, bt));
+        }
+      }
+    }
+  }
+  field.assignSorted(ids);  // ids are generated in ascending order
+  const std::size_t count = free_xy * static_cast<std::size_t>(g.ntheta);
+  const auto value = static_cast<float>(1.0 / static_cast<double>(count));
+  for (std::size_t i = 0; i < field.size(); ++i) {
+    const BrickCoord b = field.brickCoord(field.id(i));
+    float* cells = field.data(i);
+    for (int lt = 0; lt < kBrickEdge; ++lt) {
+      const bool theta_in = b.btheta * kBrickEdge + lt < g.ntheta;
+      for (int ly = 0; ly < kBrickEdge; ++ly) {
+        const int iy = b.by * kBrickEdge + ly;
+        for (int lx = 0; lx < kBrickEdge; ++lx) {
+          const int ix = b.bx * kBrickEdge + lx;
+          const bool on = theta_in && g.containsXY(ix, iy) &&
+                          free[static_cast<std::size_t>(iy) * g.nx + ix] != 0;
+          cells[brickLocal(lx, ly, lt)] = on ? value : 0.0f;
+        }
+      }
+    }
+    field.recomputeBox(i);
+  }
+  return count;
+}
+
+void injectActivity(BrickField& field, const Pose2D& pose, double energy) {
+  const PoseCellGeometry& g = field.geometry();
+  const double u = g.cellCoordX(pose.x);
+  const double v = g.cellCoordY(pose.y);
+  const double w = g.cellCoordTheta(pose.theta);
+  const double fu = std::floor(u);
+  const double fv = std::floor(v);
+  const double fw = std::floor(w);
+  const int i0 = static_cast<int>(fu);
+  const int j0 = static_cast<int>(fv);
+  const int k0 = static_cast<int>(fw);
+  const double ru = u - fu;
+  const double rv = v - fv;
+  const double rw = w - fw;
+  for (int k = 0; k <= 1; ++k) {
+    for (int j = 0; j <= 1; ++j) {
+      for (int i = 0; i <= 1; ++i) {
+        const double weight =
+            (i ? ru : 1.0 - ru) * (j ? rv : 1.0 - rv) * (k ? rw : 1.0 - rw) * energy;
+        if (weight > 0.0) field.addValue(i0 + i, j0 + j, k0 + k, static_cast<float>(weight));
+      }
+    }
+  }
+}
+
+}  // namespace bioloc::posecell

@@ -1,0 +1,60 @@
+#include "bioloc/core/posecell/activity_ops.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include "bioloc/core/posecell/parallel_bricks.hpp"
+
+namespace bioloc::posecell {
+namespace {
+
+// Applies op to every cell of every brick in parallel, then drops all-zero bricks.
+template <typename Op>
+void mapCells(BrickField& field, PassWorkspace& workspace, Op op) {
+  workspace.keep.resize(field.size());
+  forBricks(field.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i != end; ++i) {
+      float* cells = field.data(i);
+      bool any = false;
+      for (int k = 0; k < kBrickCells; ++k) {
+        cells[k] = op(cells[k]);
+        any |= cells[k] != 0.0f;
+      }
+      workspace.keep[i] = any ? 1 : 0;
+    }
+  });
+  field.compact(workspace.keep);
+}
+
+}  // namespace
+
+void inhibitGlobally(BrickField& field, float threshold, PassWorkspace& workspace) {
+  if (!(threshold > 0.0f)) return;
+  mapCells(field, workspace, [threshold](float v) { return v > threshold ? v - threshold : 0.0f; });
+}
+
+double normalizeActivity(BrickField& field) {
+  const double total = field.sum();
+  if (!(total > 0.0) || !std::isfinite(total)) {
+    field.clear();
+    return total;
+  }
+  const auto scale = static_cast<float>(1.0 / total);
+  forBricks(field.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i != end; ++i) {
+      float* cells = field.data(i);
+      for (int k = 0; k < kBrickCells; ++k) cells[k] *= scale;
+    }
+  });
+  return total;
+}
+
+void pruneActivity(BrickField& field, float fraction, PassWorkspace& workspace) {
+  const float threshold = fraction * field.maxValue();
+  if (!(threshold > 0.0f)) return;
+  mapCells(field, workspace, [threshold](float v) { return v < threshold ? 0.0f : v; });
+}
+
+}  // namespace bioloc::posecell

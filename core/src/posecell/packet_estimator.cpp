@@ -1,0 +1,192 @@
+#include "bioloc/core/posecell/packet_estimator.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+namespace bioloc::posecell {
+namespace {
+
+constexpr int kE = kBrickEdge;
+constexpr int kMask = kBrickEdge - 1;
+
+struct Offset {
+  int dx, dy, dt;
+};
+
+// The "forward" half of the 26-neighbourhood: each neighbour pair is visited once.
+constexpr std::array<Offset, 13> forwardNeighbours() {
+  std::array<Offset, 13> out{};
+  int n = 0;
+  for (int dt = -1; dt <= 1; ++dt) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const bool forward = dt > 0 || (dt == 0 && (dy > 0 || (dy == 0 && dx > 0)));
+        if (forward) out[static_cast<std::size_t>(n++)] = {dx, dy, dt};
+      }
+    }
+  }
+  return out;
+}
+
+constexpr std::array<Offset, 13> kForward = forwardNeighbours();
+
+}  // namespace
+
+std::int32_t PacketEstimator::find(std::int32_t i) {
+  while (parent_[static_cast<std::size_t>(i)] != i) {
+    // Path halving.
+    const std::int32_t grand =
+        parent_[static_cast<std::size_t>(parent_[static_cast<std::size_t>(i)])];
+    parent_[static_cast<std::size_t>(i)] = grand;
+    i = grand;
+  }
+  return i;
+}
+
+PacketEstimate PacketEstimator::estimate(const BrickField& field, float threshold_fraction) {
+  PacketEstimate out;
+  if (field.empty()) return out;
+  const PoseCellGeometry& g = field.geometry();
+  const float threshold = threshold_fraction * field.maxValue();
+  const std::size_t n = field.size();
+  parent_.resize(n * kBrickCells);
+  component_.resize(n * kBrickCells);
+  members_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* cells = field.data(i);
+    for (int k = 0; k < kBrickCells; ++k) {
+      const auto index = static_cast<std::int32_t>(i * kBrickCells + static_cast<std::size_t>(k));
+      const bool in = cells[k] > 0.0f && cells[k] >= threshold;
+      parent_[static_cast<std::size_t>(index)] = in ? index : -1;
+      if (in) members_.push_back(index);
+    }
+  }
+
+  if (members_.empty()) return out;
+
+  // Brick coordinates cost integer divisions: members come brick by brick, so look each
+  // brick up once.
+  std::size_t cached_brick = static_cast<std::size_t>(-1);
+  BrickCoord cached;
+  auto coordOf = [&](std::size_t brick) {
+    if (brick != cached_brick) {
+      cached_brick = brick;
+      cached = field.brickCoord(field.id(brick));
+    }
+    return cached;
+  };
+
+  // Union every member with its forward neighbours; the root is the lowest cell index.
+  for (const std::int32_t m : members_) {
+    const auto brick = static_cast<std::size_t>(m) / kBrickCells;
+    const int local = m % kBrickCells;
+    const int lx = local & kMask;
+    const int ly = (local >> kBrickShift) & kMask;
+    const int lt = local >> (2 * kBrickShift);
+    const BrickCoord b = coordOf(brick);
+    const int tcells = std::min(kE, g.ntheta - b.btheta * kE);  // theta cells in this brick
+    std::int32_t root = find(m);  // kept current as m's set absorbs others
+    for (const Offset& o : kForward) {
+      const int x = lx + o.dx;
+      const int y = ly + o.dy;
+      const int t = lt + o.dt;
+      std::int32_t other = -1;
+      if (x >= 0 && x < kE && y >= 0 && y < kE && t >= 0 && t < tcells) {
+        other = static_cast<std::int32_t>(brick * kBrickCells) + brickLocal(x, y, t);
+      } else {
+        const int gx = b.bx * kE + x;
+        const int gy = b.by * kE + y;
+        if (!g.containsXY(gx, gy)) continue;
+        const int gt = g.wrapTheta(b.btheta * kE + t);
+        const std::int32_t j =
+            field.indexOf(field.brickId(gx >> kBrickShift, gy >> kBrickShift, gt >> kBrickShift));
+        if (j < 0) continue;
+        other = j * kBrickCells + brickLocal(gx & kMask, gy & kMask, gt & kMask);
+      }
+      if (parent_[static_cast<std::size_t>(other)] < 0) continue;
+      const std::int32_t rb = find(other);
+      if (root != rb) {
+        parent_[static_cast<std::size_t>(std::max(root, rb))] = std::min(root, rb);
+        root = std::min(root, rb);
+      }
+    }
+  }
+
+  // Flatten: the root is the lowest index, so in ascending order parent[parent[m]] is
+  // already final. Then number the components in order of their root and weigh them.
+  mass_.clear();
+  for (const std::int32_t m : members_) {
+    const auto um = static_cast<std::size_t>(m);
+    parent_[um] = parent_[static_cast<std::size_t>(parent_[um])];
+    if (parent_[um] == m) {
+      component_[um] = static_cast<std::int32_t>(mass_.size());
+      mass_.push_back(0.0);
+    }
+    component_[um] = component_[static_cast<std::size_t>(parent_[um])];
+    mass_[static_cast<std::size_t>(component_[um])] +=
+        field.data(um / kBrickCells)[m % kBrickCells];
+  }
+  const auto best =
+      static_cast<std::int32_t>(std::max_element(mass_.begin(), mass_.end()) - mass_.begin());
+
+  // Weighted centroid (circular mean in theta), then the covariance about it.
+  if (cos_.size() != static_cast<std::size_t>(g.ntheta)) {
+    cos_.resize(static_cast<std::size_t>(g.ntheta));
+    sin_.resize(static_cast<std::size_t>(g.ntheta));
+    heading_.resize(static_cast<std::size_t>(g.ntheta));
+    for (int t = 0; t < g.ntheta; ++t) {
+      heading_[static_cast<std::size_t>(t)] = g.centerTheta(t);
+      cos_[static_cast<std::size_t>(t)] = std::cos(heading_[static_cast<std::size_t>(t)]);
+      sin_[static_cast<std::size_t>(t)] = std::sin(heading_[static_cast<std::size_t>(t)]);
+    }
+  }
+  struct Cell {
+    double x, y, w;
+    std::size_t t;
+  };
+  auto cellOf = [&](std::int32_t m) {
+    const auto brick = static_cast<std::size_t>(m) / kBrickCells;
+    const int local = m % kBrickCells;
+    const BrickCoord b = coordOf(brick);
+    return Cell{g.centerX(b.bx * kE + (local & kMask)),
+                g.centerY(b.by * kE + ((local >> kBrickShift) & kMask)),
+                static_cast<double>(field.data(brick)[local]),
+                static_cast<std::size_t>(b.btheta * kE + (local >> (2 * kBrickShift)))};
+  };
+  double sw = 0.0, sx = 0.0, sy = 0.0, sc = 0.0, ss = 0.0;
+  for (const std::int32_t m : members_) {
+    if (component_[static_cast<std::size_t>(m)] != best) continue;
+    const Cell c = cellOf(m);
+    sw += c.w;
+    sx += c.w * c.x;
+    sy += c.w * c.y;
+    sc += c.w * cos_[c.t];
+    ss += c.w * sin_[c.t];
+    ++out.packet_cells;
+  }
+  out.pose = {sx / sw, sy / sw, std::atan2(ss, sc)};
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const std::int32_t m : members_) {
+    if (component_[static_cast<std::size_t>(m)] != best) continue;
+    const Cell c = cellOf(m);
+    double dt = heading_[c.t] - out.pose.theta;
+    if (dt > std::numbers::pi) dt -= 2.0 * std::numbers::pi;
+    if (dt < -std::numbers::pi) dt += 2.0 * std::numbers::pi;
+    const Eigen::Vector3d d(c.x - out.pose.x, c.y - out.pose.y, dt);
+    cov += c.w * d * d.transpose();
+  }
+  cov /= sw;
+  cov(0, 0) += g.cell_size_xy * g.cell_size_xy / 12.0;
+  cov(1, 1) += g.cell_size_xy * g.cell_size_xy / 12.0;
+  cov(2, 2) += g.cell_size_theta * g.cell_size_theta / 12.0;
+  out.covariance = cov;
+  const double total = field.sum();
+  out.confidence = total > 0.0 ? std::min(1.0, sw / total) : 0.0;
+  out.packets = mass_.size();
+  out.valid = true;
+  return out;
+}
+
+}  // namespace bioloc::posecell

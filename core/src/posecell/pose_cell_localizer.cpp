@@ -1,0 +1,106 @@
+#include "bioloc/core/posecell/pose_cell_localizer.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "bioloc/core/error.hpp"
+#include "bioloc/core/posecell/activity_init.hpp"
+
+namespace bioloc {
+
+PoseCellLocalizer::PoseCellLocalizer(const LikelihoodGrid& observation_grid,
+                                     const LikelihoodGrid& refinement_field,
+                                     const Grid2D<std::uint8_t>& free_mask,
+                                     const PoseCellParams& params)
+    : network_(observation_grid, params), refiner_(refinement_field) {
+  free_cells_ = posecell::freeCells(network_.geometry(), free_mask);
+  free_count_ = static_cast<std::size_t>(std::count(free_cells_.begin(), free_cells_.end(), 1));
+  if (free_count_ == 0) {
+    throw ConfigError("pose-cell localizer: the free mask has no free cell inside the map");
+  }
+}
+
+void PoseCellLocalizer::initializeGlobal() {
+  dead_ = false;
+  network_.initializeUniform(free_cells_);
+  initialized_ = true;
+  refreshEstimate();
+}
+
+void PoseCellLocalizer::initializeGaussian(const Pose2D& mean, double sigma_xy,
+                                           double sigma_theta) {
+  network_.initializeGaussian(mean, sigma_xy, sigma_theta);
+  initialized_ = true;
+  dead_ = false;
+  // A mean off the map leaves nothing to track: fall back to a global start.
+  if (network_.empty()) {
+    network_.initializeUniform(free_cells_);
+  }
+  refreshEstimate();
+}
+
+void PoseCellLocalizer::reinitialize(const char* reason) {
+  if (!network_.params().reinitialize_when_dead) {
+    // Left empty on purpose: count the death once, not every update while it lasts.
+    if (!dead_) ++reinitializations_;
+    if (!dead_) last_reinitialization_ = ReinitializationEvent{updates_, reason};
+    dead_ = true;
+    return;
+  }
+  ++reinitializations_;
+  last_reinitialization_ = ReinitializationEvent{updates_, reason};
+  network_.initializeUniform(free_cells_);
+}
+
+void PoseCellLocalizer::refreshEstimate() {
+  const posecell::PacketEstimate& packet = network_.estimatePacket();
+  if (!packet.valid) return;  // keep the last estimate
+  raw_.pose = packet.pose;
+  raw_.covariance = packet.covariance;
+  raw_.confidence = packet.confidence;
+  output_ = raw_;
+  refinement_ = posecell::RefinementResult{};
+  refinement_.pose = raw_.pose;
+}
+
+void PoseCellLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
+  if (!initialized_) initializeGlobal();
+  ++updates_;
+  const posecell::ObservationOutcome outcome = network_.step(motion, &scan);
+  timings_ = network_.timings();
+  if (network_.empty()) {
+    reinitialize(outcome.activity_died ? "the scan matched nowhere (all activity died)"
+                                       : "all activity decayed");
+    refreshEstimate();
+    return;
+  }
+  const posecell::PacketEstimate& packet = network_.lastPacket();
+  raw_.pose = packet.pose;
+  raw_.covariance = packet.covariance;
+  raw_.confidence = packet.confidence;
+  output_ = raw_;
+  refinement_ = posecell::RefinementResult{};
+  refinement_.pose = raw_.pose;
+  const PoseCellParams& p = network_.params();
+  if (p.refinement) {
+    const auto start = std::chrono::steady_clock::now();
+    refinement_ = refiner_.refine(raw_.pose, scan, p.max_beams, p.refinement_iterations,
+                                  p.refinement_gate_xy, p.refinement_gate_theta);
+    if (refinement_.accepted) output_.pose = refinement_.pose;
+    timings_.refinement_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    timings_.total_ms += timings_.refinement_ms;
+  }
+}
+
+PoseEstimate PoseCellLocalizer::estimate() const { return output_; }
+
+PoseEstimate PoseCellLocalizer::rawEstimate() const { return raw_; }
+
+void PoseCellLocalizer::inject(const Pose2D& pose, double energy) {
+  network_.inject(pose, energy);
+  initialized_ = true;
+  dead_ = network_.empty();
+}
+
+}  // namespace bioloc
