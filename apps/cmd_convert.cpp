@@ -62,6 +62,9 @@ void registerConvert(CLI::App& app, CommandRegistry& registry) {
   sub->add_option("--source", opt->params.source_name,
                   "Name of the data set for meta.json, e.g. \"Radish, Freiburg building 079\"");
   sub->add_flag("--gzip", opt->params.compress_log, "Write run.log.gz instead of run.log");
+  sub->add_flag("!--keep-reverse-sign", opt->params.repair_reverse_motion,
+                "Keep odometry increments as logged even where the corrected path backs up\n"
+                "and the odometry does not (by default their translation is mirrored)");
   sub->add_flag("--force", opt->force, "Write into a non-empty output directory");
 
   registry.add(sub, [opt] {
@@ -81,6 +84,12 @@ void registerConvert(CLI::App& app, CommandRegistry& registry) {
     if (opt->params.kidnaps == 0) {
       std::printf("  odometry    drifts %.2f m from the truth by the end (max %.2f m)\n",
                   r.odometry_drift_final, r.odometry_drift_max);
+    }
+    if (r.reverse_steps_repaired > 0) {
+      std::printf(
+          "  reversing   %zu odometry steps mirrored: the log drops the sign of reverse "
+          "motion\n",
+          r.reverse_steps_repaired);
     }
     for (std::size_t k = 0; k < r.kidnap_stamps.size(); ++k) {
       std::printf("  kidnap      at %.2f s, %.2f m\n", r.kidnap_stamps[k], r.kidnap_distances[k]);

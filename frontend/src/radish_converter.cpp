@@ -33,34 +33,61 @@ struct SourceLog {
   std::vector<std::size_t> odometry_after_scan;  // index of the scan each ODOM follows
 };
 
-SourceLog readSource(const fs::path& path) {
+// Some corrected logs store the odometry increments without the sign of reverse motion:
+// their odometry never moves backwards while the corrected path does. When the corrected
+// step clearly goes backwards and the odometry increment forwards, the increment's
+// translation is mirrored (its size stays the raw odometry's).
+constexpr double kReverseStep = 0.02;  // m of backward corrected motion that counts as reversing
+
+Pose2D repairedIncrement(Pose2D increment, bool reversing) {
+  if (reversing && increment.x > 0.0) {
+    increment.x = -increment.x;
+    increment.y = -increment.y;
+  }
+  return increment;
+}
+
+SourceLog readSource(const fs::path& path, bool repair_reverse, std::size_t& repaired) {
   carmen::LogReader reader(path);
   SourceLog log;
   std::vector<std::pair<Pose2D, double>> pending;  // ODOMs since the last scan: (pose, stamp)
+  // Turns the pending ODOMs into raw odometry once the next corrected pose is known.
+  const auto flush = [&](const std::optional<Pose2D>& next_corrected) {
+    if (log.scans.empty()) return false;
+    const SourceScan& prev = log.scans.back();
+    const bool reversing = repair_reverse && next_corrected &&
+                           between(prev.corrected, *next_corrected).x < -kReverseStep &&
+                           !pending.empty() &&
+                           between(prev.corrected, pending.back().first).x > 0.0;
+    for (const auto& [pose, stamp] : pending) {
+      const Pose2D inc = repairedIncrement(between(prev.corrected, pose), reversing);
+      log.odometry.push_back({stamp, compose(prev.raw_odometry, inc)});
+      log.odometry_after_scan.push_back(log.scans.size() - 1);
+    }
+    pending.clear();
+    return reversing;
+  };
   while (auto message = reader.next()) {
     if (auto* laser = std::get_if<carmen::LaserMessage>(&*message)) {
       if (laser->type != carmen::LaserType::FLaser) continue;  // only the front laser is mapped
       SourceScan scan{*laser, laser->laser_pose, {}};
       if (log.scans.empty()) {
         scan.raw_odometry = scan.corrected;
+        pending.clear();
       } else {
-        const SourceScan& prev = log.scans.back();
-        scan.raw_odometry =
-            pending.empty()
-                ? prev.raw_odometry
-                : compose(prev.raw_odometry, between(prev.corrected, pending.back().first));
+        const std::size_t before = log.odometry.size();
+        const bool reversed = flush(scan.corrected);
+        repaired += reversed ? 1 : 0;
+        scan.raw_odometry = log.odometry.size() == before ? log.scans.back().raw_odometry
+                                                          : log.odometry.back().raw_odometry;
       }
-      pending.clear();
       log.scans.push_back(std::move(scan));
     } else if (auto* odom = std::get_if<carmen::OdomMessage>(&*message)) {
       if (log.scans.empty()) continue;  // no corrected pose yet to hang it on
-      const SourceScan& prev = log.scans.back();
       pending.emplace_back(odom->pose, odom->stamps.ipc);
-      log.odometry.push_back(
-          {odom->stamps.ipc, compose(prev.raw_odometry, between(prev.corrected, odom->pose))});
-      log.odometry_after_scan.push_back(log.scans.size() - 1);
     }
   }
+  flush(std::nullopt);
   if (log.scans.size() < 2) {
     throw InputError(path.string(), "needs at least two FLASER scans to make a case");
   }
@@ -205,9 +232,11 @@ carmen::MessageStamps stampsAt(double t, const std::string& host) {
 RadishConversionReport convertRadish(const fs::path& corrected_log, const fs::path& output_dir,
                                      const RadishConversionParams& params) {
   if (params.kidnaps < 0) throw ConfigError("the number of kidnaps cannot be negative");
-  SourceLog log = readSource(corrected_log);
+  std::size_t repaired = 0;
+  SourceLog log = readSource(corrected_log, params.repair_reverse_motion, repaired);
   RadishConversionReport report;
   report.source_scans = log.scans.size();
+  report.reverse_steps_repaired = repaired;
   report.timestamp_note = repairStamps(log, params.fallback_scan_period);
   const std::vector<Segment> segments = planSegments(log, params, report);
 
@@ -297,6 +326,7 @@ RadishConversionReport convertRadish(const fs::path& corrected_log, const fs::pa
     meta.extra["odometry_drift_max_m"] = report.odometry_drift_max;
   }
   meta.extra["truth_in_free_fraction"] = report.truth_in_free_fraction;
+  meta.extra["odometry_reverse_steps_repaired"] = report.reverse_steps_repaired;
   writeCaseMeta(dir.meta(), meta);
   return report;
 }

@@ -211,6 +211,44 @@ TEST(RadishConverter, KidnapsSpliceTheLogWithoutOdometryMotion) {
   EXPECT_EQ(jumps, 2);
 }
 
+// The robot drives 2 m forward along x, then 1 m backwards; the log's ODOM increments
+// drop the sign of the reverse motion, as some corrected Radish logs do.
+void writeSignlessReverseLog(const std::filesystem::path& path) {
+  std::ofstream out(path);
+  out.precision(17);
+  Pose2D prev;
+  for (int k = 0; k <= 30; ++k) {
+    const double x = k <= 20 ? 1.0 + 0.1 * k : 3.0 - 0.1 * (k - 20);
+    const Pose2D p{x, 2.0, 0.0};
+    const double t = 10.0 + 0.25 * k;
+    if (k > 0) {
+      const double step = std::abs(p.x - prev.x);  // sign lost
+      out << "ODOM " << prev.x + step << " 2 0 0 0 0 " << t << " host " << t << '\n';
+    }
+    out << "FLASER 4 1 1 1 1 " << p.x << " 2 0 " << p.x << " 2 0 " << t << " host " << t << '\n';
+    out << "ODOM " << p.x << " 2 0 0 0 0 0 host 0\n";
+    prev = p;
+  }
+}
+
+TEST(RadishConverter, RestoresTheSignOfReverseMotionUnlessAskedNotTo) {
+  test::ScratchDir tmp;
+  writeSignlessReverseLog(tmp.file("rev.log"));
+  RadishConversionParams params;
+  const RadishConversionReport r = convertRadish(tmp.file("rev.log"), tmp.file("a"), params);
+  EXPECT_EQ(r.reverse_steps_repaired, 10u);
+  const CaseContent a = readCase(CaseDirectory{tmp.file("a")}.runLog());
+  ASSERT_EQ(a.scans.size(), 31u);
+  EXPECT_NEAR(a.scans[30].robot_pose.x - a.scans[0].robot_pose.x, 1.0, 1e-9);
+  EXPECT_NEAR(r.odometry_drift_final, 0.0, 1e-9);
+
+  params.repair_reverse_motion = false;
+  const RadishConversionReport k = convertRadish(tmp.file("rev.log"), tmp.file("b"), params);
+  EXPECT_EQ(k.reverse_steps_repaired, 0u);
+  const CaseContent b = readCase(CaseDirectory{tmp.file("b")}.runLog());
+  EXPECT_NEAR(b.scans[30].robot_pose.x - b.scans[0].robot_pose.x, 3.0, 1e-9);
+}
+
 TEST(RadishConverter, AllZeroStampsAreReplacedAndSaidSo) {
   test::ScratchDir tmp;
   std::ofstream out(tmp.file("zero.log"));

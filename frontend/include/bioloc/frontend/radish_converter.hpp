@@ -11,35 +11,40 @@ namespace bioloc {
 
 /// @brief How a SLAM-corrected Radish log becomes a localization case.
 struct RadishConversionParams {
-  LogOddsMapperParams mapping;      ///< the map is built from the corrected poses
-  int kidnaps = 0;                  ///< 0: a tracking case; N > 0: a kidnap case with N splices
-  double first_kidnap_time = 50.0;  ///< s after the first scan (output clock)
-  double kidnap_spacing = 100.0;    ///< s between kidnaps (output clock)
-  double short_kidnap_min = 1.0;    ///< m; even-numbered kidnaps jump 1–3 m
-  double short_kidnap_max = 3.0;    ///< m
-  double long_kidnap_min = 5.0;     ///< m; odd-numbered kidnaps jump further than this
-  double min_skip_time = 20.0;      ///< s of the source log a splice skips at least
-  double initial_sigma_xy = 0.3;    ///< m, written to meta.json for tracking cases
-  double initial_sigma_yaw = 0.2;   ///< rad
+  LogOddsMapperParams mapping;        ///< the map is built from the corrected poses
+  int kidnaps = 0;                    ///< 0: a tracking case; N > 0: a kidnap case with N splices
+  double first_kidnap_time = 50.0;    ///< s after the first scan (output clock)
+  double kidnap_spacing = 100.0;      ///< s between kidnaps (output clock)
+  double short_kidnap_min = 1.0;      ///< m; even-numbered kidnaps jump 1–3 m
+  double short_kidnap_max = 3.0;      ///< m
+  double long_kidnap_min = 5.0;       ///< m; odd-numbered kidnaps jump further than this
+  double min_skip_time = 20.0;        ///< s of the source log a splice skips at least
+  double initial_sigma_xy = 0.3;      ///< m, written to meta.json for tracking cases
+  double initial_sigma_yaw = 0.2;     ///< rad
   double fallback_scan_period = 0.2;  ///< s between scans when the log's stamps are unusable
   std::string source_name;            ///< e.g. "Radish, Freiburg building 079" (for meta.json)
   bool compress_log = false;          ///< write run.log.gz instead of run.log
+  /// Some corrected logs keep odometry increments without the sign of reverse motion
+  /// (their odometry never goes backwards). Mirror an increment's translation when the
+  /// corrected step clearly goes backwards and the increment forwards.
+  bool repair_reverse_motion = true;
 };
 
 /// @brief What a conversion produced, with the sanity figures worth printing.
 struct RadishConversionReport {
-  std::size_t source_scans = 0;     ///< FLASER scans in the source log
-  std::size_t output_scans = 0;     ///< scans written to run.log
-  std::size_t output_odometry = 0;  ///< ODOM lines written
-  double duration = 0.0;            ///< s covered by run.log
-  double path_length = 0.0;         ///< m travelled by the ground truth (jumps excluded)
-  std::vector<double> kidnap_stamps;  ///< output stamps of the splices
-  std::vector<double> kidnap_distances;  ///< m jumped at each splice
-  std::string timestamp_note;       ///< how the source stamps were treated
-  double odometry_drift_final = 0.0;  ///< m between odometry and truth at the end (no kidnaps)
-  double odometry_drift_max = 0.0;    ///< m, largest such gap over the run (no kidnaps)
-  double truth_in_free_fraction = 0.0;  ///< share of scans whose true pose lies on a Free cell
-  int map_width = 0, map_height = 0;    ///< cells
+  std::size_t source_scans = 0;            ///< FLASER scans in the source log
+  std::size_t output_scans = 0;            ///< scans written to run.log
+  std::size_t output_odometry = 0;         ///< ODOM lines written
+  double duration = 0.0;                   ///< s covered by run.log
+  double path_length = 0.0;                ///< m travelled by the ground truth (jumps excluded)
+  std::vector<double> kidnap_stamps;       ///< output stamps of the splices
+  std::vector<double> kidnap_distances;    ///< m jumped at each splice
+  std::string timestamp_note;              ///< how the source stamps were treated
+  double odometry_drift_final = 0.0;       ///< m between odometry and truth at the end (no kidnaps)
+  double odometry_drift_max = 0.0;         ///< m, largest such gap over the run (no kidnaps)
+  double truth_in_free_fraction = 0.0;     ///< share of scans whose true pose lies on a Free cell
+  int map_width = 0, map_height = 0;       ///< cells
+  std::size_t reverse_steps_repaired = 0;  ///< scan intervals whose odometry was mirrored
 };
 
 /// @brief Convert a SLAM-corrected Radish CARMEN log into a case directory.
