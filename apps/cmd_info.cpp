@@ -10,7 +10,10 @@
 #include "bioloc/frontend/case_directory.hpp"
 #include "bioloc/frontend/log_summary.hpp"
 #include "bioloc/frontend/tum_io.hpp"
+#include "bioloc/maps/map_loader.hpp"
 #include "bioloc/maps/occupancy_grid.hpp"
+#include "bioloc/maps/octomap_reader.hpp"
+#include "bioloc/maps/octomap_slicer.hpp"
 #include "bioloc/maps/ros_map_io.hpp"
 #include "command_registry.hpp"
 
@@ -27,12 +30,10 @@ bool hasExtension(const fs::path& path, std::initializer_list<const char*> exten
   return false;
 }
 
-void printMap(const fs::path& yaml) {
-  const OccupancyGrid map = loadRosMap(yaml);
+void printGrid(const OccupancyGrid& map) {
   const GridGeometry& g = map.geometry();
   const double cell_area = g.resolution * g.resolution;
   const auto free = map.count(Occupancy::Free);
-  std::printf("map %s\n", yaml.string().c_str());
   std::printf("  size        %d x %d cells, %.2f x %.2f m\n", g.width, g.height, g.sizeX(),
               g.sizeY());
   std::printf("  resolution  %.4f m/cell\n", g.resolution);
@@ -40,6 +41,36 @@ void printMap(const fs::path& yaml) {
   std::printf("  free        %zu cells, %.2f m^2\n", free, static_cast<double>(free) * cell_area);
   std::printf("  occupied    %zu cells\n", map.count(Occupancy::Occupied));
   std::printf("  unknown     %zu cells\n", map.count(Occupancy::Unknown));
+}
+
+void printMap(const fs::path& yaml) {
+  const OccupancyGrid map = loadRosMap(yaml);
+  std::printf("map %s\n", yaml.string().c_str());
+  printGrid(map);
+}
+
+void printOctomap(const fs::path& path, const MapLoadOptions& band) {
+  OctomapFileHeader header;
+  const OctomapTree tree = readOctomap(path, &header);
+  const OctomapSummary s = summarizeOctomap(*tree);
+  std::printf("octomap %s\n", path.string().c_str());
+  std::printf("  tree        %s (%s file), %zu nodes\n", s.tree_type.c_str(),
+              header.binary ? "binary .bt" : "full .ot", s.nodes);
+  std::printf("  resolution  %.4f m\n", s.resolution);
+  std::printf("  leaves      %zu occupied, %zu free (%zu above the finest level)\n",
+              s.occupied_leaves, s.free_leaves, s.coarse_leaves);
+  std::printf("  bounds      (%.2f, %.2f, %.2f) .. (%.2f, %.2f, %.2f) m\n", s.min[0], s.min[1],
+              s.min[2], s.max[0], s.max[1], s.max[2]);
+  if (!band.z_min || !band.z_max) {
+    std::printf("  (give --z-min and --z-max for the 2D slice of a height band)\n");
+    return;
+  }
+  const OccupancyGrid map = sliceOctomap(*tree, {*band.z_min, *band.z_max, band.resolution});
+  if (map.geometry().size() == 0) {
+    throw InputError(path.string(), "no known voxel lies in the height band");
+  }
+  std::printf("slice [%g, %g] m\n", *band.z_min, *band.z_max);
+  printGrid(map);
 }
 
 void printLog(const fs::path& log) {
@@ -93,29 +124,36 @@ void printCase(const fs::path& root) {
 
 void registerInfo(CLI::App& app, CommandRegistry& registry) {
   auto paths = std::make_shared<std::vector<std::string>>();
+  auto band = std::make_shared<MapLoadOptions>();
   CLI::App* sub = app.add_subcommand("info", "Summarise a map, a CARMEN log or a case directory");
   sub->footer(
-      "Summarise a map (ROS map YAML), a CARMEN log (.log, .clf, .gz) or a case directory.\n"
+      "Summarise a map (ROS map YAML), an OctoMap (.bt, .ot; with --z-min/--z-max also its\n"
+      "2D slice), a CARMEN log (.log, .clf, .gz) or a case directory.\n"
       "Examples:\n"
       "  bioloc info data/sim-maze-tracking/map.yaml\n"
       "  bioloc info data/radish/freiburg-079-corrected.log.gz\n"
-      "  bioloc info data/sim-maze-tracking");
+      "  bioloc info data/sim-maze-tracking\n"
+      "  bioloc info data/octomap/fr_079.bt --z-min 0.2 --z-max 1.8");
   sub->add_option("paths", *paths, "Maps, logs or case directories")
       ->required()
       ->check(CLI::ExistingPath);
-  registry.add(sub, [paths] {
+  sub->add_option("--z-min", band->z_min, "OctoMaps: bottom of the height band to slice, m");
+  sub->add_option("--z-max", band->z_max, "OctoMaps: top of the height band to slice, m");
+  registry.add(sub, [paths, band] {
     for (const std::string& p : *paths) {
       const fs::path path(p);
       if (fs::is_directory(path)) {
         printCase(path);
       } else if (hasExtension(path, {".yaml", ".yml"})) {
         printMap(path);
+      } else if (isOctomapPath(path)) {
+        printOctomap(path, *band);
       } else if (hasExtension(path, {".log", ".clf", ".gz", ".txt"})) {
         printLog(path);
       } else {
         throw InputError(p,
-                         "unknown kind of file: expected a map .yaml, a CARMEN log "
-                         "(.log, .clf, .gz) or a case directory");
+                         "unknown kind of file: expected a map .yaml, an OctoMap (.bt, .ot), "
+                         "a CARMEN log (.log, .clf, .gz) or a case directory");
       }
     }
     return 0;

@@ -15,7 +15,7 @@
 #include "bioloc/frontend/case_directory.hpp"
 #include "bioloc/frontend/localization_run.hpp"
 #include "bioloc/frontend/tum_io.hpp"
-#include "bioloc/maps/ros_map_io.hpp"
+#include "bioloc/maps/map_loader.hpp"
 #include "command_registry.hpp"
 
 namespace bioloc::cli {
@@ -30,6 +30,7 @@ struct LocalizeOptions {
   bool global = false, quiet = false, dump_config = false;
   int threads = 0;
   std::optional<std::uint64_t> seed;
+  MapLoadOptions map_options;  // the height band of an OctoMap --map
 };
 
 std::string casePath(const LocalizeOptions& o, const std::string& given, const fs::path& in_case) {
@@ -82,7 +83,7 @@ int runLocalize(const LocalizeOptions& o) {
     threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     static_cast<std::size_t>(o.threads));
   }
-  const OccupancyGrid map = loadRosMap(map_path);
+  const OccupancyGrid map = loadMap(map_path, o.map_options);
   const LocalizationRunResult r = runLocalization(map, log_path, run);
   if (!o.quiet) std::fputc('\n', stderr);
   writeTum(o.output, r.trajectory);
@@ -135,15 +136,21 @@ void registerLocalize(CLI::App& app, CommandRegistry& registry) {
       "  mcl       Monte Carlo Localization with AMCL's models and defaults\n"
       "Without --initial-pose the run is global: the belief starts over all free space.\n"
       "With --case DIR, the map, log and (unless --global) the initial pose come from the\n"
-      "case directory. Parameters: --preset, then --config YAML (docs/PARAMETERS.md);\n"
+      "case directory. An OctoMap --map (.bt, .ot) is sliced over --z-min..--z-max first\n"
+      "(docs/OCTOMAP.md). Parameters: --preset, then --config YAML (docs/PARAMETERS.md);\n"
       "--dump-config prints the result.\n"
       "Examples:\n"
       "  bioloc localize --case data/sim-maze-tracking --method posecell --output est.tum\n"
       "  bioloc localize --map map.yaml --log run.log --method mcl --preset augmented \\\n"
-      "                  --output est.tum --threads 2");
+      "                  --output est.tum --threads 2\n"
+      "  bioloc localize --map data/octomap/fr_079.bt --z-min 0.2 --z-max 1.8 --log run.log \\\n"
+      "                  --initial-pose 0.5,0,0 --output est.tum");
   sub->add_option("--case", o->case_dir, "Case directory (map.yaml, run.log, meta.json)")
       ->check(CLI::ExistingDirectory);
-  sub->add_option("--map", o->map, "ROS map YAML")->check(CLI::ExistingFile);
+  sub->add_option("--map", o->map, "ROS map YAML, or OctoMap .bt/.ot with --z-min/--z-max")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--z-min", o->map_options.z_min, "OctoMap --map: bottom of the height band, m");
+  sub->add_option("--z-max", o->map_options.z_max, "OctoMap --map: top of the height band, m");
   sub->add_option("--log", o->log, "CARMEN log (.log, .clf, .gz)")->check(CLI::ExistingFile);
   sub->add_option("--method", o->method, "posecell or mcl")
       ->capture_default_str()

@@ -45,5 +45,7 @@ void registerCompare(CLI::App& app, CommandRegistry& registry);
 void registerMap(CLI::App& app, CommandRegistry& registry);
 /// @brief `bioloc convert radish CORRECTED.log[.gz] --output DIR [--kidnap N]`.
 void registerConvert(CLI::App& app, CommandRegistry& registry);
+/// @brief `bioloc project-scan CLOUD|DIR --z-min A --z-max B --output SCAN.csv|RUN.log ...`.
+void registerProjectScan(CLI::App& app, CommandRegistry& registry);
 
 }  // namespace bioloc::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   bioloc::cli::registerCompare(app, registry);
   bioloc::cli::registerMap(app, registry);
   bioloc::cli::registerConvert(app, registry);
+  bioloc::cli::registerProjectScan(app, registry);
 
   try {
     app.parse(argc, argv);

@@ -1,3 +1,5 @@
-# maps/: occupancy grids, ROS map I/O, distance transform, likelihood grids.
+# maps/: occupancy grids, ROS map I/O, distance transform, likelihood grids, OctoMap slices.
+# OctoMap stays inside this library: no public header of maps/ includes an OctoMap header.
+find_package(octomap REQUIRED)
 bioloc_add_library(bioloc_maps maps)
-target_link_libraries(bioloc_maps PUBLIC bioloc_core PRIVATE yaml-cpp)
+target_link_libraries(bioloc_maps PUBLIC bioloc_core PRIVATE yaml-cpp octomap)

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <filesystem>
+
+#include "bioloc/frontend/cloud_types.hpp"
+
+namespace bioloc {
+
+/// @brief Reads a KITTI Velodyne scan: little-endian float32 records (x, y, z, intensity);
+/// the intensity is dropped.
+/// @throws InputError naming the file when it is missing, unreadable, or its size is not a
+/// multiple of 16 bytes (a truncated or foreign file).
+Cloud3D readKittiBin(const std::filesystem::path& path);
+
+/// @brief Writes a cloud as a KITTI `.bin` file (intensity 0).
+/// @throws std::runtime_error naming the file when it cannot be written.
+void writeKittiBin(const std::filesystem::path& path, const Cloud3D& cloud);
+
+/// @brief Reads the x, y, z fields of a PCD file (ascii, binary or binary_compressed; any point
+/// type that has x, y and z). The VIEWPOINT is not applied.
+///
+/// PCL's reader crashes on some malformed files, so the header is checked here first (known
+/// keywords, consistent FIELDS/SIZE/TYPE/COUNT, WIDTH * HEIGHT = POINTS, x, y and z fields),
+/// and so is the body against it (ascii: the promised number of rows of numbers; binary: at
+/// least the promised bytes). Only then does PCL (pcl::PCDReader) read the file.
+/// @throws InputError naming the file, and the line where there is one, when the file is
+/// malformed or PCL cannot read it (PCL then also prints its reason to stderr).
+Cloud3D readPcd(const std::filesystem::path& path);
+
+/// @brief Writes a cloud as a binary PCD file of PointXYZ.
+/// @throws std::invalid_argument for an empty cloud (PCL writes none); std::runtime_error
+/// naming the file when it cannot be written.
+void writePcd(const std::filesystem::path& path, const Cloud3D& cloud);
+
+/// @brief Reads one cloud, by extension (case-insensitive): `.pcd` (readPcd), `.bin`
+/// (readKittiBin), or an OctoMap scan log `.dat` or `.txt`, optionally `.gz` (readScanLog; it
+/// must hold one scan, whose points are returned in its sensor frame).
+/// @throws InputError naming the file.
+Cloud3D readCloud(const std::filesystem::path& path);
+
+}  // namespace bioloc

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <filesystem>
+
+#include "bioloc/core/laser_scan.hpp"
+#include "bioloc/frontend/cloud_types.hpp"
+
+namespace bioloc {
+
+/// @brief Writes a planar scan as CSV, atomically: a header `beam,angle,range,x,y` and one
+/// row per beam (angle in radians, range and the endpoint x, y in metres in the scan's
+/// frame); a beam without a valid reading has `nan` for range, x and y. Numbers are written
+/// in their shortest round-trip form.
+/// @throws std::runtime_error naming the file when it cannot be written.
+void writeScanCsv(const std::filesystem::path& path, const LaserScan& scan);
+
+/// @brief Writes points as CSV, atomically: a header `x,y,z`, one row per point (metres).
+/// @throws std::runtime_error naming the file when it cannot be written.
+void writeCloudCsv(const std::filesystem::path& path, const Cloud3D& cloud);
+
+}  // namespace bioloc

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+
+#include "bioloc/maps/occupancy_grid.hpp"
+
+namespace bioloc {
+
+/// @brief How to turn a map file into an OccupancyGrid.
+struct MapLoadOptions {
+  std::optional<double> z_min;  ///< metres: bottom of the height band (OctoMaps; required)
+  std::optional<double> z_max;  ///< metres: top of the height band (OctoMaps; required)
+  double resolution = 0.0;      ///< metres per cell of an OctoMap slice; 0: the tree's own
+};
+
+/// @brief Whether a path names an OctoMap file (extension .bt or .ot).
+bool isOctomapPath(const std::filesystem::path& path);
+
+/// @brief Loads a 2D map: a ROS map (.yaml / .yml, see loadRosMap) or a height band of an
+/// OctoMap (.bt / .ot, see loadOctomapSlice).
+/// @throws InputError naming the file: unknown extension, bad file, an OctoMap without a
+/// height band, or a band or resolution given for a ROS map (it would have no effect).
+/// ConfigError for an invalid band or resolution.
+OccupancyGrid loadMap(const std::filesystem::path& path, const MapLoadOptions& options = {});
+
+}  // namespace bioloc
