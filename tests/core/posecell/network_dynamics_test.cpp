@@ -22,7 +22,11 @@ LikelihoodGrid flatGrid(double size_m) {
 // Without observations, excitation spreads and (local and global) inhibition trims: the
 // attractor must hold a packet at a steady size, neither dying nor diffusing away.
 TEST(PoseCellNetwork, ExcitationAndInhibitionKeepAPacketStableOver1000Steps) {
-  PoseCellNetwork net(flatGrid(12.0), PoseCellParams{});
+  // The default has local inhibition off (docs/POSECELL_SWEEP.md); this test is about the
+  // two together, so it turns inhibition on at its former default.
+  PoseCellParams params;
+  params.inhibition_coefficient = 0.3;
+  PoseCellNetwork net(flatGrid(12.0), params);
   net.initializeGaussian({6.0, 6.0, 1.0}, 0.15, 0.1);
   std::vector<double> spread;
   std::vector<std::size_t> cells;

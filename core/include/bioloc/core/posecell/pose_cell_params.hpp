@@ -8,7 +8,8 @@ namespace bioloc {
 
 /// @brief Every constant of the pose-cell network and its localizer, with units.
 ///
-/// Defaults are provisional: a sweep on the simulated cases sets them (docs/POSECELL.md).
+/// Defaults were chosen by a measured sweep on the simulated maze and the real Freiburg 079
+/// log, raw and refined (docs/POSECELL_SWEEP.md, scripts/sweep_posecell.py).
 /// "Per step" means per accepted scan (one update() call).
 struct PoseCellParams {
   /// @brief Cell edge in x and y (k_xy), metres.
@@ -40,7 +41,10 @@ struct PoseCellParams {
   /// @brief Local inhibition sigma in theta, radians.
   double inhibition_sigma_theta = 0.12;
   /// @brief Local inhibition coefficient s_i: PC = max(0, PC - s_i * (G_i * PC)).
-  double inhibition_coefficient = 0.3;
+  /// 0 (the default) skips the stage: in the sweep no s_i in 0.1-0.6 improved accuracy, s_i =
+  /// 0.3 lost the real log at gamma 5, and the stage costs half of a tracking step. The
+  /// paper preset keeps the paper's inhibition (0.9).
+  double inhibition_coefficient = 0.0;
 
   /// @brief Global inhibition (eq. 7) PC -= min(PC, s_g). When relative, s_g is this
   /// fraction of the current maximum activity; otherwise it is this absolute activity
