@@ -17,6 +17,7 @@
 #include "bioloc/frontend/tum_io.hpp"
 #include "bioloc/maps/map_loader.hpp"
 #include "command_registry.hpp"
+#include "thread_limit.hpp"
 
 namespace bioloc::cli {
 namespace {
@@ -78,11 +79,7 @@ int runLocalize(const LocalizeOptions& o) {
     };
   }
 
-  std::unique_ptr<tbb::global_control> threads;
-  if (o.threads > 0) {
-    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                    static_cast<std::size_t>(o.threads));
-  }
+  const ThreadLimit limit(o.threads);
   const OccupancyGrid map = loadMap(map_path, o.map_options);
   const LocalizationRunResult r = runLocalization(map, log_path, run);
   if (!o.quiet) std::fputc('\n', stderr);
