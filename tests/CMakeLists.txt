@@ -25,6 +25,13 @@ bioloc_add_test_suite(test_maps maps bioloc_maps)
 bioloc_add_test_suite(test_frontend frontend bioloc_frontend)
 bioloc_add_test_suite(test_sim sim bioloc_frontend)
 bioloc_add_test_suite(test_apps apps bioloc_frontend nlohmann_json::nlohmann_json)
+bioloc_add_test_suite(test_robustness robustness bioloc_frontend)
 if(TARGET test_apps)
   add_dependencies(test_apps bioloc)
+endif()
+
+# libFuzzer targets (clang only): see tests/fuzz/CMakeLists.txt and docs/ROBUSTNESS.md.
+option(BIOLOC_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+if(BIOLOC_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

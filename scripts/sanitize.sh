@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Builds and runs the test suites under sanitizers (CMake presets in CMakePresets.json):
+#   asan  AddressSanitizer + UndefinedBehaviorSanitizer, every suite (ctest)
+#   tsan  ThreadSanitizer, the suites that run TBB code (core, pose cells, MCL, robustness)
+# Usage: scripts/sanitize.sh [asan|tsan|all]   (default: all)
+# Exits non-zero on any build failure, test failure or sanitizer report.
+# docs/ROBUSTNESS.md lists what each covers, how long each takes and the suppressions.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+which=${1:-all}
+case "$which" in
+  asan | tsan | all) ;;
+  *)
+    echo "usage: scripts/sanitize.sh [asan|tsan|all]" >&2
+    exit 2
+    ;;
+esac
+
+bash scripts/bootstrap.sh
+jobs=$(nproc)
+
+run_asan() {
+  echo "== ASan + UBSan: every test suite"
+  # Leaks count as errors; the first report aborts the test binary (a failed test).
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  cmake --preset asan > /dev/null
+  cmake --build --preset asan -j"$jobs"
+  ctest --preset asan -j"$jobs"
+}
+
+# The TBB code paths: both localizers, the driver and the fault-injection suite. The
+# apps/frontend/maps/sim suites are single-threaded file I/O and add nothing under TSan.
+tsan_suites=(test_core test_posecell test_mcl test_robustness)
+
+run_tsan() {
+  echo "== TSan: ${tsan_suites[*]}"
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/tsan.supp"
+  cmake --preset tsan > /dev/null
+  cmake --build --preset tsan -j"$jobs" --target "${tsan_suites[@]}"
+  for suite in "${tsan_suites[@]}"; do
+    binary="build-tsan/tests/$suite"
+    [ -x "$binary" ] || continue  # a suite without sources is not built
+    echo "-- $suite"
+    # The large-map budget test is skipped under TSan (memory x5-10); fork() in a
+    # multi-threaded TSan process is unsupported, so the killed-writer test is skipped too.
+    "$binary" --gtest_brief=1 \
+      --gtest_filter="-LargeMap.*:AtomicOutput.KilledWriterLeavesNoTruncatedTrajectory"
+  done
+}
+
+start=$SECONDS
+if [ "$which" = asan ] || [ "$which" = all ]; then run_asan; fi
+asan_done=$SECONDS
+if [ "$which" = tsan ] || [ "$which" = all ]; then run_tsan; fi
+echo "sanitize.sh: asan $((asan_done - start)) s, tsan $((SECONDS - asan_done)) s"

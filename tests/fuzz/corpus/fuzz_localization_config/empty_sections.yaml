@@ -1,0 +1,3 @@
+# nothing
+posecell:
+mcl: {}

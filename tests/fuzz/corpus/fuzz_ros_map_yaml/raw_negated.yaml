@@ -1,0 +1,5 @@
+image: /abs/map.pgm
+resolution: 0.1
+origin: [1.5, -2, 0]
+negate: true
+mode: raw

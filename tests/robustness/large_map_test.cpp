@@ -1,0 +1,137 @@
+// The memory and time bound of a large map: 100 m x 100 m at 0.02 m (25 million cells),
+// loaded from ROS map_server files, turned into a likelihood field, and given to both
+// localizers for a few tracking updates. The budget below is what bioloc promises for a
+// map of this size on one machine; it is checked in builds without sanitizers (a sanitized
+// build only checks that it completes).
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+#include <string>
+
+#include "bioloc/maps/ros_map_io.hpp"
+#include "robustness_support.hpp"
+
+namespace bioloc::robustness {
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
+// The budget for loading the map (YAML + 25 MB PGM) and building its likelihood field:
+// the grid (1 byte per cell), the field (4 bytes per cell) and the distance transform's
+// scratch, about 10 bytes per cell at the peak.
+constexpr double kLoadBudgetMiB = 400.0;
+constexpr double kLoadBudgetSeconds = 10.0;
+// Both localizers on that map, tracking: each copies what it reads (pose cells: two float
+// grids; MCL: the free-cell list), so about 20 bytes per cell more.
+constexpr double kLocalizerBudgetMiB = 800.0;
+constexpr double kLocalizerBudgetSeconds = 10.0;
+
+// Resident and peak resident memory of this process, MiB (/proc/self/status).
+double statusMiB(const std::string& key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(key + ":", 0) == 0) return std::stod(line.substr(key.size() + 1)) / 1024.0;
+  }
+  return -1.0;
+}
+
+// Resets the peak (VmHWM) to the current resident size (Linux >= 4.0), so a test can
+// measure its own peak in a binary that ran other tests before.
+bool resetPeakMemory() {
+  std::ofstream out("/proc/self/clear_refs");
+  out << "5";
+  out.close();
+  return static_cast<bool>(out);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// A 100 m square building: outer walls and a wall every 10 m with doorways.
+OccupancyGrid hundredMetreBuilding() {
+  GridGeometry g;
+  g.resolution = 0.02;
+  g.width = 5000;
+  g.height = 5000;
+  OccupancyGrid map(g, Occupancy::Free);
+  for (int i = 0; i < g.width; ++i) {
+    for (int wall = 0; wall <= 5000; wall += 500) {
+      const int w = std::min(wall, 4999);
+      const bool doorway = i % 500 > 200 && i % 500 < 260;
+      if (doorway && w != 0 && w != 4999) continue;
+      map.set(i, w, Occupancy::Occupied);
+      map.set(w, i, Occupancy::Occupied);
+    }
+  }
+  return map;
+}
+
+TEST(LargeMap, HundredMetresAtTwoCentimetresFitsTheBudget) {
+  ScratchDir dir;
+  saveRosMap(hundredMetreBuilding(), dir.file("big.yaml"));
+  const bool can_measure = resetPeakMemory();
+  const double rss_before = statusMiB("VmRSS");
+
+  const auto load_start = std::chrono::steady_clock::now();
+  const OccupancyGrid map = loadRosMap(dir.file("big.yaml"));
+  const LikelihoodGrid field = buildLikelihoodField(map, {0.1, 1.0});
+  const Grid2D<std::uint8_t> mask = map.freeMask();
+  const double load_seconds = secondsSince(load_start);
+  const double load_peak = statusMiB("VmHWM") - rss_before;
+  ASSERT_EQ(map.geometry().size(), 25'000'000u);
+  RecordProperty("load_seconds", std::to_string(load_seconds));
+  RecordProperty("load_peak_mib", std::to_string(load_peak));
+  std::printf("[ budget   ] load + field: %.2f s, peak +%.0f MiB\n", load_seconds, load_peak);
+
+  // Track a few scans in one room of the building with each localizer.
+  const Pose2D start{5.0, 5.0, 0.3};
+  const LidarLayout lidar{360, -kPi, 2.0 * kPi / 360.0, 20.0};
+  const auto run_start = std::chrono::steady_clock::now();
+  for (const Method method : {Method::PoseCell, Method::Mcl}) {
+    std::unique_ptr<Localizer> localizer;
+    if (method == Method::PoseCell) {
+      localizer = std::make_unique<PoseCellLocalizer>(field, field, mask, testPoseCellParams());
+    } else {
+      localizer = std::make_unique<MclLocalizer>(field, mask, testMclParams());
+    }
+    localizer->initializeGaussian(start, 0.2, 0.1);
+    Pose2D pose = start;
+    for (int k = 0; k < 5; ++k) {
+      const Pose2D step{0.1, 0.0, 0.0};
+      pose = compose(pose, step);
+      localizer->update(step, castScan(map, pose, 0.1 * k, lidar));
+      ASSERT_TRUE(isUsable(localizer->estimate()));
+    }
+    EXPECT_LT(distance(localizer->estimate().pose, pose), 0.3);
+  }
+  const double run_seconds = secondsSince(run_start);
+  const double run_peak = statusMiB("VmHWM") - rss_before;
+  RecordProperty("localizers_seconds", std::to_string(run_seconds));
+  RecordProperty("localizers_peak_mib", std::to_string(run_peak));
+  std::printf("[ budget   ] both localizers: %.2f s, peak +%.0f MiB\n", run_seconds, run_peak);
+
+  if (kSanitized) GTEST_SKIP() << "budgets are for unsanitized builds; the run completed";
+  EXPECT_LT(load_seconds, kLoadBudgetSeconds);
+  EXPECT_LT(run_seconds, kLocalizerBudgetSeconds);
+  if (can_measure) {
+    EXPECT_LT(load_peak, kLoadBudgetMiB);
+    EXPECT_LT(run_peak, kLocalizerBudgetMiB);
+  }
+}
+
+}  // namespace
+}  // namespace bioloc::robustness
