@@ -36,7 +36,7 @@ tsan_suites=(test_core test_posecell test_mcl test_robustness)
 
 run_tsan() {
   echo "== TSan: ${tsan_suites[*]}"
-  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/tsan.supp"
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/robustness/tsan.supp"
   cmake --preset tsan > /dev/null
   cmake --build --preset tsan -j"$jobs" --target "${tsan_suites[@]}"
   for suite in "${tsan_suites[@]}"; do

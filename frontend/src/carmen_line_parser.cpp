@@ -1,6 +1,7 @@
 #include "carmen_line_parser.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <string>
 
@@ -75,11 +76,12 @@ LaserMessage parseRobotLaser1(FieldCursor& fields, std::size_t& invalid_ranges) 
   const double start_angle = fields.finite("start_angle");
   fields.finite("field_of_view");  // implied by the resolution and count; checked, not kept
   const double resolution = fields.finite("angular_resolution");
+  if (std::abs(resolution) > 2.0 * std::numbers::pi) fields.fail("angular_resolution over 2 pi");
   const double maximum_range = fields.finite("maximum_range");
   m.accuracy = fields.finite("accuracy");
   m.remission_mode = fields.integer("remission_mode");
   const std::size_t n = fields.count("num_readings");
-  if (maximum_range <= 0.0) fields.fail("maximum_range must be positive");
+  if (floatSafeRangeMax(maximum_range) <= 0.0) fields.fail("maximum_range must be positive");
   fields.expectAtLeast(kHeadFields + n + 1,
                        "for " + std::to_string(n) + " readings and num_remissions");
   m.scan.ranges.resize(n);
