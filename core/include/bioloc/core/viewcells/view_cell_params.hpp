@@ -1,0 +1,66 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace bioloc {
+
+/// @brief Every constant of the local view cells (extraction, matching, registration,
+/// injection), with units.
+struct ViewCellParams {
+  // --- Extraction (frontend: PCL VoxelGrid + curvature corners) ---
+  /// @brief VoxelGrid leaf size applied to the scan's points, metres.
+  double voxel_size = 0.05;
+  /// @brief Neighbours on each side of a point used for its curvature.
+  std::size_t curvature_neighbours = 5;
+  /// @brief A point is a corner when its curvature (surface variation, 0..0.5) is at least
+  /// this.
+  double corner_curvature_min = 0.08;
+  /// @brief Non-maximum suppression radius between corners, metres.
+  double corner_suppression_radius = 0.3;
+  /// @brief At most this many corners per landmark (the strongest are kept).
+  std::size_t max_corners = 40;
+
+  // --- Matching (core: signature short list, then RANSAC on corner pairs) ---
+  /// @brief Landmarks with fewer corners are neither registered nor matched.
+  std::size_t min_corners = 4;
+  /// @brief How many stored view cells, ranked by signature distance, get verified.
+  std::size_t candidates = 16;
+  /// @brief A transformed corner within this distance of a stored one is an inlier, metres.
+  double inlier_distance = 0.1;
+  /// @brief A match needs at least this many inlier corners.
+  std::size_t min_inliers = 4;
+  /// @brief ... and at least this share of the smaller landmark's corners as inliers.
+  double min_inlier_ratio = 0.5;
+  /// @brief RANSAC hypotheses per candidate.
+  std::size_t ransac_iterations = 200;
+  /// @brief Seed of the RANSAC sampler (deterministic runs).
+  std::uint64_t seed = 1;
+
+  // --- Registration ---
+  /// @brief During the mapping pass a new view cell is registered only if no stored one
+  /// matches and the robot moved at least this far from the last registered one, metres.
+  double registration_spacing = 0.5;
+  /// @brief ... or turned at least this much, radians.
+  double registration_turn = 0.5;
+  /// @brief Register novel view cells during localization too (when confident).
+  bool register_during_localization = false;
+  /// @brief ... only when the localizer's confidence is at least this.
+  double register_min_confidence = 0.9;
+
+  // --- Injection (eq. 8) ---
+  /// @brief Master switch of the view cells in the localizer.
+  bool enabled = true;
+  /// @brief s_v: energy injected per match, as a share of the network's total activity
+  /// (which normalization keeps at 1), scaled by the match score in [0, 1].
+  double injection_energy = 0.2;
+  /// @brief Inject only while the localizer's confidence is below this (1 = always).
+  double inject_below_confidence = 0.6;
+  /// @brief At most this many competing hypotheses injected per scan.
+  std::size_t max_injections = 3;
+};
+
+/// @brief Throws ConfigError naming the first parameter outside its valid range.
+void validate(const ViewCellParams& params);
+
+}  // namespace bioloc
