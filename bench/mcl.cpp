@@ -163,7 +163,7 @@ void mclFullUpdate(benchmark::State& state) {
 }
 
 void particleCounts(benchmark::internal::Benchmark* b) {
-  for (int n : {500, 2000, 10000, 100000}) {
+  for (int n : {500, 1000, 2000, 5000, 10000, 20000, 50000, 100000}) {
     b->Arg(n);
   }
   b->UseRealTime()->Unit(benchmark::kMicrosecond);

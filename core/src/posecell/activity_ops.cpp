@@ -16,11 +16,19 @@ void mapCells(BrickField& field, PassWorkspace& workspace, Op op) {
   workspace.keep.resize(field.size());
   forBricks(field.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i != end; ++i) {
+      // Cells outside the box are 0 and op(0) is 0 for every op here; values only
+      // shrink, so the box stays a superset.
       float* cells = field.data(i);
+      const BrickBox& box = field.box(i);
       bool any = false;
-      for (int k = 0; k < kBrickCells; ++k) {
-        cells[k] = op(cells[k]);
-        any |= cells[k] != 0.0f;
+      for (int lt = box.lo[2]; lt <= box.hi[2]; ++lt) {
+        for (int ly = box.lo[1]; ly <= box.hi[1]; ++ly) {
+          float* row = cells + brickLocal(0, ly, lt);
+          for (int lx = 0; lx < kBrickEdge; ++lx) {
+            row[lx] = op(row[lx]);
+            any |= row[lx] != 0.0f;
+          }
+        }
       }
       workspace.keep[i] = any ? 1 : 0;
     }
@@ -45,7 +53,13 @@ double normalizeActivity(BrickField& field) {
   forBricks(field.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i != end; ++i) {
       float* cells = field.data(i);
-      for (int k = 0; k < kBrickCells; ++k) cells[k] *= scale;
+      const BrickBox& box = field.box(i);
+      for (int lt = box.lo[2]; lt <= box.hi[2]; ++lt) {
+        for (int ly = box.lo[1]; ly <= box.hi[1]; ++ly) {
+          float* row = cells + brickLocal(0, ly, lt);
+          for (int lx = 0; lx < kBrickEdge; ++lx) row[lx] *= scale;
+        }
+      }
     }
   });
   return total;

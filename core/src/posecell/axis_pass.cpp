@@ -20,6 +20,9 @@ namespace {
 constexpr int kE = kBrickEdge;
 constexpr int kMask = kBrickEdge - 1;
 constexpr int kPlane = kBrickEdge * kBrickEdge;
+// A pass over fewer output bricks runs on the calling thread: a packet's 20-40 bricks
+// cost tens of microseconds, about what handing half of them to a sleeping worker costs.
+constexpr std::size_t kSerialPassBricks = 32;
 
 int axisCells(const PoseCellGeometry& g, Axis axis) {
   switch (axis) {
@@ -60,6 +63,18 @@ std::uint32_t withAxisCoord(const BrickField& f, BrickCoord c, Axis axis, int b)
   return f.brickId(c.bx, c.by, c.btheta);
 }
 
+int axisIndex(Axis axis) {
+  switch (axis) {
+    case Axis::kX:
+      return 0;
+    case Axis::kY:
+      return 1;
+    case Axis::kTheta:
+      break;
+  }
+  return 2;
+}
+
 void mark(PassWorkspace& ws, std::uint32_t id) {
   if (ws.marks[id] == 0) {
     ws.marks[id] = 1;
@@ -73,10 +88,14 @@ void collectCandidates(const BrickField& in, Axis axis, int lo, int hi, PassWork
   ws.marks.resize(in.latticeSize(), 0);
   const PoseCellGeometry& g = in.geometry();
   const int n = axisCells(g, axis);
-  for (const std::uint32_t id : in.ids()) {
-    const BrickCoord c = in.brickCoord(id);
-    const int start = axisCoord(c, axis) * kE;
-    const int end = std::min(start + kE, n) - 1;
+  const int ax = axisIndex(axis);
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    // Only the box can hold activity: a packet's edge brick feeds fewer neighbours.
+    const BrickBox& box = in.box(i);
+    if (box.empty()) continue;
+    const BrickCoord c = in.brickCoord(in.id(i));
+    const int start = axisCoord(c, axis) * kE + box.lo[ax];
+    const int end = std::min(axisCoord(c, axis) * kE + box.hi[ax], n - 1);
     int a = start - hi;
     int z = end - lo;
     if (axis != Axis::kTheta) {
@@ -148,41 +167,39 @@ void copyOrZero(float* dst, const float* src, int count) {
 
 // Lays the runs out so that the kernel walks the pass axis with unit stride over an
 // 8-float row (x) or whole 8- and 64-float rows (y, theta) that the compiler vectorizes.
-void fillExtended(Axis axis, int length, PassWorkspace::Scratch& s) {
+// Only the lines convolveBrick() reads are written: the rows of the `cross` box (x), its
+// theta planes (y), its y rows of every plane (theta).
+void fillExtended(Axis axis, int length, const BrickBox& cross, PassWorkspace::Scratch& s) {
   float* ext = s.line.data();
   for (const auto& run : s.runs) {
     switch (axis) {
       case Axis::kX:
-        for (int r = 0; r < kPlane; ++r) {
-          copyOrZero(ext + r * length + run.offset,
-                     run.source ? run.source + r * kE + run.local : nullptr, run.length);
+        for (int lt = cross.lo[2]; lt <= cross.hi[2]; ++lt) {
+          for (int ly = cross.lo[1]; ly <= cross.hi[1]; ++ly) {
+            const int r = lt * kE + ly;
+            copyOrZero(ext + r * length + run.offset,
+                       run.source ? run.source + r * kE + run.local : nullptr, run.length);
+          }
         }
         break;
       case Axis::kY:
-        for (int lt = 0; lt < kE; ++lt) {
+        for (int lt = cross.lo[2]; lt <= cross.hi[2]; ++lt) {
           copyOrZero(ext + (lt * length + run.offset) * kE,
                      run.source ? run.source + (lt * kE + run.local) * kE : nullptr,
                      run.length * kE);
         }
         break;
-      case Axis::kTheta:
-        copyOrZero(ext + run.offset * kPlane,
-                   run.source ? run.source + run.local * kPlane : nullptr, run.length * kPlane);
+      case Axis::kTheta: {
+        const int p0 = cross.lo[1] * kE;
+        const int count = (cross.hi[1] + 1) * kE - p0;
+        for (int q = 0; q < run.length; ++q) {
+          copyOrZero(ext + (run.offset + q) * kPlane + p0,
+                     run.source ? run.source + (run.local + q) * kPlane + p0 : nullptr, count);
+        }
         break;
+      }
     }
   }
-}
-
-int axisIndex(Axis axis) {
-  switch (axis) {
-    case Axis::kX:
-      return 0;
-    case Axis::kY:
-      return 1;
-    case Axis::kTheta:
-      break;
-  }
-  return 2;
 }
 
 // Where the input can be nonzero: `cross` over the two other axes (same local coordinates
@@ -221,14 +238,31 @@ bool inputExtent(Axis axis, const PassWorkspace::Scratch& s, BrickBox& cross, in
 #endif
 }
 
-// Adds the nonzero span of a row along x to the box.
-[[gnu::always_inline]] inline bool addRow(BrickBox& box, const float* row, int ly, int lt) {
-  const unsigned mask = nonzeroMask(row);
-  if (mask == 0) return false;
-  box.add(std::countr_zero(mask), ly, lt);
-  box.add(std::bit_width(mask) - 1, ly, lt);
-  return true;
-}
+// The tight box of the nonzero cells of the rows it is shown, kept as bit sets (one bit
+// per x, y, theta) in registers while a brick is written; box() converts at the end.
+struct BoxBuilder {
+  unsigned x = 0;
+  unsigned y = 0;
+  unsigned t = 0;
+
+  [[gnu::always_inline]] void addRow(const float* row, int ly, int lt) {
+    const unsigned mask = nonzeroMask(row);
+    const unsigned hit = mask != 0 ? 1U : 0U;
+    x |= mask;
+    y |= hit << ly;
+    t |= hit << lt;
+  }
+  [[nodiscard]] BrickBox box() const {
+    BrickBox b;
+    if (x == 0) return b;
+    const unsigned bits[3] = {x, y, t};
+    for (int a = 0; a < 3; ++a) {
+      b.lo[a] = static_cast<std::int8_t>(std::countr_zero(bits[a]));
+      b.hi[a] = static_cast<std::int8_t>(std::bit_width(bits[a]) - 1);
+    }
+    return b;
+  }
+};
 
 // The taps m in [0, taps) whose reads [base + m, base + m + width - 1] can meet the
 // nonzero input [ext_lo, ext_hi].
@@ -242,7 +276,7 @@ void tapRange(int base, int width, int taps, int ext_lo, int ext_hi, int& m0, in
 __attribute__((target_clones("avx2", "default"))) BrickBox convolveBrick(
     Axis axis, const AxisKernel& kernel, const PoseCellGeometry& g, const BrickCoord& oc, int lo,
     int length, const float* ext, const BrickBox& cross, int ext_lo, int ext_hi, float* out) {
-  BrickBox box;
+  BoxBuilder box;
   std::fill_n(out, kBrickCells, 0.0f);
   const int taps = kernel.taps;
   const int t_limit = std::min(kE, g.ntheta - oc.btheta * kE);
@@ -262,9 +296,9 @@ __attribute__((target_clones("avx2", "default"))) BrickBox convolveBrick(
         const float* src = ext + (lt + f + m) * kPlane;
         for (int p = p0; p < p1; ++p) dst[p] += wm * src[p];
       }
-      for (int ly = cross.lo[1]; ly <= cross.hi[1]; ++ly) addRow(box, dst + ly * kE, ly, lt);
+      for (int ly = cross.lo[1]; ly <= cross.hi[1]; ++ly) box.addRow(dst + ly * kE, ly, lt);
     }
-    return box;
+    return box.box();
   }
   const int limit = axis == Axis::kX ? g.nx - oc.bx * kE : g.ny - oc.by * kE;
   const int lt_end = std::min<int>(cross.hi[2] + 1, t_limit);
@@ -292,10 +326,32 @@ __attribute__((target_clones("avx2", "default"))) BrickBox convolveBrick(
       // Cells past the network's x edge stay 0 (activity moved off the map is lost).
       const int x_end = axis == Axis::kX ? std::min(kE, limit) : kE;
       for (int lx = 0; lx < x_end; ++lx) dst[lx] = acc[lx];
-      addRow(box, dst, ly, lt);
+      box.addRow(dst, ly, lt);
     }
   }
-  return box;
+  return box.box();
+}
+
+// dst = (a ? a_scale a : 0) + (b ? b_scale b : 0) over one row of 8, clamped at 0 when
+// asked; one loop per case so that each vectorizes (the sums are those of the general
+// expression, term for term).
+__attribute__((target_clones("avx2", "default"))) void combineRow(const float* a, float a_scale,
+                                                                  const float* b, float b_scale,
+                                                                  bool clamp, float* dst) {
+  float v[kE];
+  if (a != nullptr && b != nullptr) {
+    for (int lx = 0; lx < kE; ++lx) v[lx] = a_scale * a[lx] + b_scale * b[lx];
+  } else if (a != nullptr) {
+    for (int lx = 0; lx < kE; ++lx) v[lx] = a_scale * a[lx] + 0.0f;
+  } else if (b != nullptr) {
+    for (int lx = 0; lx < kE; ++lx) v[lx] = 0.0f + b_scale * b[lx];
+  } else {
+    std::fill_n(v, kE, 0.0f);
+  }
+  if (clamp) {
+    for (int lx = 0; lx < kE; ++lx) v[lx] = std::max(v[lx], 0.0f);
+  }
+  for (int lx = 0; lx < kE; ++lx) dst[lx] = v[lx];
 }
 
 }  // namespace
@@ -351,13 +407,13 @@ void applyAxisPass(const BrickField& in, BrickField& out, Axis axis, const AxisK
             ws.keep[i] = 0;
             continue;
           }
-          fillExtended(axis, length, s);
+          fillExtended(axis, length, cross, s);
           out.box(i) = convolveBrick(axis, kernel, g, oc, lo, length, s.line.data(), cross, ext_lo,
                                      ext_hi, out.data(i));
           ws.keep[i] = out.box(i).empty() ? 0 : 1;
         }
       },
-      1);
+      kSerialPassBricks);
   out.compact(ws.keep);
 }
 
@@ -384,20 +440,17 @@ void combineFields(const BrickField& a, float a_scale, const BrickField& b, floa
       if (pb != nullptr) in.add(b.box(static_cast<std::size_t>(ib)));
       float* dst = out.data(i);
       std::fill_n(dst, kBrickCells, 0.0f);
-      BrickBox box;
+      BoxBuilder box;
       for (int lt = in.lo[2]; lt <= in.hi[2]; ++lt) {
         for (int ly = in.lo[1]; ly <= in.hi[1]; ++ly) {
           const int row = brickLocal(0, ly, lt);
-          for (int lx = 0; lx < kE; ++lx) {
-            float v = (pa ? a_scale * pa[row + lx] : 0.0f) + (pb ? b_scale * pb[row + lx] : 0.0f);
-            if (clamp_at_zero) v = std::max(v, 0.0f);
-            dst[row + lx] = v;
-          }
-          addRow(box, dst + row, ly, lt);
+          combineRow(pa ? pa + row : nullptr, a_scale, pb ? pb + row : nullptr, b_scale,
+                     clamp_at_zero, dst + row);
+          box.addRow(dst + row, ly, lt);
         }
       }
-      out.box(i) = box;
-      ws.keep[i] = box.empty() ? 0 : 1;
+      out.box(i) = box.box();
+      ws.keep[i] = out.box(i).empty() ? 0 : 1;
     }
   });
   out.compact(ws.keep);

@@ -136,9 +136,17 @@ double BrickField::sum() const {
   partials_.resize(ids_.size());
   forBricks(ids_.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i != end; ++i) {
+      // Cells outside the box are 0, and adding +0 leaves a partial unchanged: the box
+      // rows in ascending order give the bits of the whole brick.
       const float* c = data(i);
+      const BrickBox& b = boxes_[i];
       double s = 0.0;
-      for (int k = 0; k < kBrickCells; ++k) s += c[k];
+      for (int lt = b.lo[2]; lt <= b.hi[2]; ++lt) {
+        for (int ly = b.lo[1]; ly <= b.hi[1]; ++ly) {
+          const float* row = c + brickLocal(0, ly, lt);
+          for (int lx = 0; lx < kBrickEdge; ++lx) s += row[lx];
+        }
+      }
       partials_[i] = s;
     }
   });
@@ -148,12 +156,23 @@ double BrickField::sum() const {
 }
 
 float BrickField::maxValue() const {
+  // Over the box rows only (the rest is 0, and the maximum starts at 0), 8 lanes at a
+  // time: max is exact, so the lane order does not change the result.
   auto largest = [&](std::size_t begin, std::size_t end) {
-    float m = 0.0f;
+    float lanes[kBrickEdge] = {};
     for (std::size_t i = begin; i != end; ++i) {
       const float* c = data(i);
-      for (int k = 0; k < kBrickCells; ++k) m = std::max(m, c[k]);
+      const BrickBox& b = boxes_[i];
+      for (int lt = b.lo[2]; lt <= b.hi[2]; ++lt) {
+        for (int ly = b.lo[1]; ly <= b.hi[1]; ++ly) {
+          const float* row = c + brickLocal(0, ly, lt);
+          for (int lx = 0; lx < kBrickEdge; ++lx)
+            lanes[lx] = lanes[lx] < row[lx] ? row[lx] : lanes[lx];
+        }
+      }
     }
+    float m = 0.0f;
+    for (const float v : lanes) m = std::max(m, v);
     return m;
   };
   if (ids_.size() <= kSerialBricks) return largest(0, ids_.size());

@@ -11,20 +11,40 @@ namespace bioloc::posecell {
 namespace {
 
 constexpr int kE = kBrickEdge;
-// A row with at least half its cells active is scored as a whole row (strided reads
-// the compiler vectorizes); sparser rows score only their active cells.
+// A row with at least half its cells active is scored as a whole row (one vector load
+// per beam); sparser rows score only their active cells.
 constexpr int kDenseRow = kE / 2;
+// Scoring fewer bricks than this runs on the calling thread (a tracking packet's few
+// partly filled bricks cost less than waking a worker).
+constexpr std::size_t kSerialBricksObserved = 8;
+// Independent partial sums over the beams of one cell.
+constexpr std::size_t kPartials = 4;
 // The padded copy is skipped (general path) beyond this many cells (256 MB of float).
 constexpr double kMaxPaddedCells = 64.0 * 1024 * 1024;
 
-float powInteger(float x, unsigned n) {
-  float result = 1.0f;
-  while (n != 0) {
-    if ((n & 1U) != 0) result *= x;
-    x *= x;
-    n >>= 1U;
+// cells *= (sums * inv)^n over a row of 8, n by repeated squaring lane by lane (each
+// active lane sees exactly the products of a scalar power); inactive lanes hold 0 and
+// their sums are not read as numbers. Returns whether a cell stays nonzero.
+__attribute__((target_clones("avx2", "default"))) bool sharpenRow(float* cells, const float* sums,
+                                                                  float inv, unsigned n) {
+  float x[kE];
+  float w[kE];
+  for (int lx = 0; lx < kE; ++lx) {
+    x[lx] = cells[lx] != 0.0f ? sums[lx] * inv : 0.0f;
+    w[lx] = 1.0f;
   }
-  return result;
+  for (; n != 0; n >>= 1U) {
+    if ((n & 1U) != 0) {
+      for (int lx = 0; lx < kE; ++lx) w[lx] *= x[lx];
+    }
+    for (int lx = 0; lx < kE; ++lx) x[lx] *= x[lx];
+  }
+  bool any = false;
+  for (int lx = 0; lx < kE; ++lx) {
+    cells[lx] *= w[lx];
+    any |= cells[lx] != 0.0f;
+  }
+  return any;
 }
 
 }  // namespace
@@ -66,7 +86,10 @@ void ObservationModel::ensurePadding(double reach_m) {
   // the network's edge, which itself may overhang the grid by one cell.
   const int needed = static_cast<int>(std::ceil(reach_m / g.resolution)) + 9 * ratio_ + 2;
   if (needed <= pad_) return;
-  const double cells = (g.width + 2.0 * needed) * (g.height + 2.0 * needed);
+  const int r = ratio_;
+  const int width = (g.width + 2 * needed + r - 1) / r * r;  // whole columns per residue
+  const int height = g.height + 2 * needed;
+  const double cells = static_cast<double>(width) * height;
   if (cells > kMaxPaddedCells) {
     ratio_ = 0;  // too large a copy: fall back to bounds-checked reads for good
     padded_.clear();
@@ -74,37 +97,44 @@ void ObservationModel::ensurePadding(double reach_m) {
     return;
   }
   pad_ = needed;
-  padded_width_ = g.width + 2 * pad_;
+  padded_width_ = width / r;
+  residue_plane_ = static_cast<std::ptrdiff_t>(padded_width_) * height;
+  // Column x of the padded grid goes to residue plane x % r, column x / r: the cells of a
+  // network row (x = ix * r + const) then read consecutive floats.
   padded_.assign(static_cast<std::size_t>(cells), grid_.outside_value);
   for (int iy = 0; iy < g.height; ++iy) {
-    std::copy_n(grid_.values.cells.begin() + static_cast<std::ptrdiff_t>(iy) * g.width, g.width,
-                padded_.begin() + static_cast<std::ptrdiff_t>(iy + pad_) * padded_width_ + pad_);
+    const float* src = grid_.values.cells.data() + static_cast<std::ptrdiff_t>(iy) * g.width;
+    const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(iy + pad_) * padded_width_;
+    for (int ix = 0; ix < g.width; ++ix) {
+      const int x = ix + pad_;
+      padded_[static_cast<std::size_t>((x % r) * residue_plane_ + row + x / r)] = src[ix];
+    }
   }
 }
 
 void ObservationModel::prepareScan(const LaserScan& scan, std::size_t max_beams) {
   selectBeams(scan, max_beams, beams_);
-  end_x_.resize(beams_.size());
-  end_y_.resize(beams_.size());
-  double reach = 0.0;
+  endpoints_.compute(scan, beams_, end_x_, end_y_);
+  double reach2 = 0.0;
   for (std::size_t k = 0; k < beams_.size(); ++k) {
-    const std::size_t i = beams_[k];
-    const double r = scan.ranges[i];
-    const Pose2D e = compose(scan.sensor_offset,
-                             Pose2D{r * std::cos(scan.angle(i)), r * std::sin(scan.angle(i)), 0.0});
-    end_x_[k] = e.x;
-    end_y_[k] = e.y;
-    reach = std::max(reach, std::hypot(e.x, e.y));
+    reach2 = std::max(reach2, end_x_[k] * end_x_[k] + end_y_[k] * end_y_[k]);
   }
-  ensurePadding(reach);
+  ensurePadding(std::sqrt(reach2));
 }
 
 void ObservationModel::buildOffsets(const BrickField& field) {
   const std::size_t nb = beams_.size();
   const auto nt = static_cast<std::size_t>(cells_.ntheta);
-  layer_needed_.assign(static_cast<std::size_t>(field.bricksTheta()), 0);
-  for (const std::uint32_t id : field.ids()) {
-    layer_needed_[static_cast<std::size_t>(field.brickCoord(id).btheta)] = 1;
+  // Only the layers a brick box can reach: a packet spans a few of the 72, and each
+  // layer costs a rotation per beam.
+  layer_needed_.assign(nt, 0);
+  for (std::size_t i = 0; i < field.size(); ++i) {
+    const BrickBox& box = field.box(i);
+    if (box.empty()) continue;
+    const int t0 = field.brickCoord(field.id(i)).btheta * kE;
+    for (int lt = box.lo[2]; lt <= box.hi[2] && t0 + lt < cells_.ntheta; ++lt) {
+      layer_needed_[static_cast<std::size_t>(t0 + lt)] = 1;
+    }
   }
   const double res = grid_.geometry().resolution;
   if (ratio_ > 0) {
@@ -115,7 +145,7 @@ void ObservationModel::buildOffsets(const BrickField& field) {
   }
   const double half = 0.5 * ratio_;
   for (std::size_t t = 0; t < nt; ++t) {
-    if (layer_needed_[t >> kBrickShift] == 0) continue;
+    if (layer_needed_[t] == 0) continue;
     const double c = layer_cos_[t];
     const double s = layer_sin_[t];
     for (std::size_t k = 0; k < nb; ++k) {
@@ -123,10 +153,14 @@ void ObservationModel::buildOffsets(const BrickField& field) {
       const double dy = (s * end_x_[k] + c * end_y_[k]) / res;
       if (ratio_ > 0) {
         // A cell centre sits at grid coordinate ix * ratio + ratio / 2, so
-        // floor(centre + d) = ix * ratio + floor(ratio / 2 + d) exactly.
+        // floor(centre + d) = ix * ratio + floor(ratio / 2 + d) exactly. Padded column
+        // ix * ratio + pad + ox lies in residue plane (pad + ox) % ratio, at column
+        // ix + (pad + ox) / ratio (pad + ox >= 0: the pad exceeds the reach).
         const auto ox = static_cast<std::int32_t>(std::floor(half + dx));
         const auto oy = static_cast<std::int32_t>(std::floor(half + dy));
-        offsets_[t * nb + k] = oy * padded_width_ + ox;
+        const std::int32_t x = pad_ + ox;
+        offsets_[t * nb + k] = static_cast<std::int32_t>((x % ratio_) * residue_plane_) +
+                               oy * padded_width_ + x / ratio_;
       } else {
         grid_dx_[t * nb + k] = dx;
         grid_dy_[t * nb + k] = dy;
@@ -137,14 +171,18 @@ void ObservationModel::buildOffsets(const BrickField& field) {
 
 float ObservationModel::cellSum(int ix, int iy, int itheta) const {
   const std::size_t nb = beams_.size();
-  float sum = 0.0f;
+  // Beam k goes to partial sum k % 4 (independent adds, so the loads do not wait on one
+  // another), then (s0 + s1) + (s2 + s3): the order of rowSums(), hence the same bits.
+  float s[kPartials] = {};
   if (ratio_ > 0) {
-    const float* base = padded_.data() +
-                        static_cast<std::ptrdiff_t>(iy * ratio_ + pad_) * padded_width_ +
-                        ix * ratio_ + pad_;
+    const float* base = rowBase(ix, iy);
     const std::int32_t* off = offsets_.data() + static_cast<std::size_t>(itheta) * nb;
-    for (std::size_t k = 0; k < nb; ++k) sum += base[off[k]];
-    return sum;
+    std::size_t k = 0;
+    for (; k + kPartials <= nb; k += kPartials) {
+      for (std::size_t j = 0; j < kPartials; ++j) s[j] += base[off[k + j]];
+    }
+    for (; k < nb; ++k) s[k % kPartials] += base[off[k]];
+    return (s[0] + s[1]) + (s[2] + s[3]);
   }
   const GridGeometry& g = grid_.geometry();
   const double gx = (cells_.centerX(ix) - g.origin_x) / g.resolution;
@@ -154,33 +192,37 @@ float ObservationModel::cellSum(int ix, int iy, int itheta) const {
   for (std::size_t k = 0; k < nb; ++k) {
     const CellIndex c{static_cast<int>(std::floor(gx + dx[k])),
                       static_cast<int>(std::floor(gy + dy[k]))};
-    sum += g.contains(c) ? grid_.values.cells[g.offset(c)] : grid_.outside_value;
+    s[k % kPartials] += g.contains(c) ? grid_.values.cells[g.offset(c)] : grid_.outside_value;
   }
-  return sum;
+  return (s[0] + s[1]) + (s[2] + s[3]);
 }
+
+namespace {
+
+// acc[lx] += g[lx] for the 8 cells of a row: one beam's reads, consecutive floats.
+[[gnu::always_inline]] inline void addRow(float* acc, const float* g) {
+  for (int lx = 0; lx < kE; ++lx) acc[lx] += g[lx];
+}
+
+[[gnu::always_inline]] inline void sumRow(const float* base, const std::int32_t* off,
+                                          std::size_t nb, float* sums) {
+  float acc[kPartials][kE] = {};
+  std::size_t k = 0;
+  for (; k + kPartials <= nb; k += kPartials) {
+    for (std::size_t j = 0; j < kPartials; ++j) addRow(acc[j], base + off[k + j]);
+  }
+  for (; k < nb; ++k) addRow(acc[k % kPartials], base + off[k]);
+  for (int lx = 0; lx < kE; ++lx) sums[lx] = (acc[0][lx] + acc[1][lx]) + (acc[2][lx] + acc[3][lx]);
+}
+
+}  // namespace
 
 __attribute__((target_clones("avx2", "default"))) void ObservationModel::rowSums(
     int ix0, int iy, int itheta, float* sums) const {
   const std::size_t nb = beams_.size();
-  const float* base = padded_.data() +
-                      static_cast<std::ptrdiff_t>(iy * ratio_ + pad_) * padded_width_ +
-                      ix0 * ratio_ + pad_;
   const std::int32_t* off = offsets_.data() + static_cast<std::size_t>(itheta) * nb;
-  float acc[kE] = {};
-  // Same summation order per cell as cellSum(), so both paths give the same bits.
-  if (ratio_ == 2) {
-    for (std::size_t k = 0; k < nb; ++k) {
-      const float* g = base + off[k];
-      for (int lx = 0; lx < kE; ++lx) acc[lx] += g[2 * lx];
-    }
-  } else {
-    const int r = ratio_;
-    for (std::size_t k = 0; k < nb; ++k) {
-      const float* g = base + off[k];
-      for (int lx = 0; lx < kE; ++lx) acc[lx] += g[r * lx];
-    }
-  }
-  std::copy_n(acc, kE, sums);
+  // Same partial sums and order per cell as cellSum(), so both paths give the same bits.
+  sumRow(rowBase(ix0, iy), off, nb, sums);
 }
 
 ObservationOutcome ObservationModel::apply(const LaserScan& scan, double gamma,
@@ -203,10 +245,12 @@ ObservationOutcome ObservationModel::apply(const LaserScan& scan, double gamma,
           const float* cells = field.data(i);
           float* sums = sums_.data() + i * kBrickCells;
           float best = 0.0f;
-          for (int lt = 0; lt < kE; ++lt) {
+          // Rows outside the box are all zero.
+          const BrickBox& box = field.box(i);
+          for (int lt = box.lo[2]; lt <= box.hi[2]; ++lt) {
             const int it = b.btheta * kE + lt;
             if (it >= cells_.ntheta) break;
-            for (int ly = 0; ly < kE; ++ly) {
+            for (int ly = box.lo[1]; ly <= box.hi[1]; ++ly) {
               const int row = brickLocal(0, ly, lt);
               int active = 0;
               for (int lx = 0; lx < kE; ++lx) active += cells[row + lx] != 0.0f ? 1 : 0;
@@ -227,7 +271,7 @@ ObservationOutcome ObservationModel::apply(const LaserScan& scan, double gamma,
           brick_max_[i] = best;
         }
       },
-      1);
+      kSerialBricksObserved);
   const float max_sum = *std::max_element(brick_max_.begin(), brick_max_.end());
   outcome.max_likelihood = max_sum / static_cast<double>(beams_.size());
   if (!(max_sum > 0.0f)) {
@@ -247,12 +291,20 @@ ObservationOutcome ObservationModel::apply(const LaserScan& scan, double gamma,
       float* cells = field.data(i);
       const float* sums = sums_.data() + i * kBrickCells;
       bool any = false;
-      for (int k = 0; k < kBrickCells; ++k) {
-        if (cells[k] == 0.0f) continue;
-        const float ratio = sums[k] * inv;
-        const float w = integer_power ? powInteger(ratio, power) : std::pow(ratio, gamma_f);
-        cells[k] *= w;
-        any |= cells[k] != 0.0f;
+      const BrickBox& box = field.box(i);
+      for (int lt = box.lo[2]; lt <= box.hi[2]; ++lt) {
+        for (int ly = box.lo[1]; ly <= box.hi[1]; ++ly) {
+          const int row = brickLocal(0, ly, lt);
+          if (integer_power) {
+            any |= sharpenRow(cells + row, sums + row, inv, power);
+            continue;
+          }
+          for (int k = row; k < row + kE; ++k) {
+            if (cells[k] == 0.0f) continue;
+            cells[k] *= std::pow(sums[k] * inv, gamma_f);
+            any |= cells[k] != 0.0f;
+          }
+        }
       }
       keep_[i] = any ? 1 : 0;
     }

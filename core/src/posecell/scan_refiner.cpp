@@ -25,10 +25,20 @@ double ScanRefiner::sample(double x, double y, double& gx, double& gy) const {
   const int j = static_cast<int>(fv);
   const double a = u - fu;
   const double b = v - fv;
-  const double v00 = cellValue(i, j);
-  const double v10 = cellValue(i + 1, j);
-  const double v01 = cellValue(i, j + 1);
-  const double v11 = cellValue(i + 1, j + 1);
+  double v00, v10, v01, v11;
+  if (i >= 0 && j >= 0 && i + 1 < g.width && j + 1 < g.height) {
+    // All four inside (nearly every endpoint): two rows, no per-read bounds checks.
+    const float* row = field_.values.cells.data() + static_cast<std::ptrdiff_t>(j) * g.width + i;
+    v00 = row[0];
+    v10 = row[1];
+    v01 = row[g.width];
+    v11 = row[g.width + 1];
+  } else {
+    v00 = cellValue(i, j);
+    v10 = cellValue(i + 1, j);
+    v01 = cellValue(i, j + 1);
+    v11 = cellValue(i + 1, j + 1);
+  }
   gx = ((1.0 - b) * (v10 - v00) + b * (v11 - v01)) / g.resolution;
   gy = ((1.0 - a) * (v01 - v00) + a * (v11 - v10)) / g.resolution;
   return (1.0 - b) * ((1.0 - a) * v00 + a * v10) + b * ((1.0 - a) * v01 + a * v11);
@@ -52,16 +62,7 @@ RefinementResult ScanRefiner::refine(const Pose2D& start, const LaserScan& scan,
                                      std::size_t max_beams, int iterations, double gate_xy,
                                      double gate_theta) {
   selectBeams(scan, max_beams, beams_);
-  end_x_.resize(beams_.size());
-  end_y_.resize(beams_.size());
-  for (std::size_t k = 0; k < beams_.size(); ++k) {
-    const std::size_t i = beams_[k];
-    const double r = scan.ranges[i];
-    const Pose2D e = compose(scan.sensor_offset,
-                             Pose2D{r * std::cos(scan.angle(i)), r * std::sin(scan.angle(i)), 0.0});
-    end_x_[k] = e.x;
-    end_y_[k] = e.y;
-  }
+  endpoints_.compute(scan, beams_, end_x_, end_y_);
   RefinementResult result;
   result.pose = start;
   result.start_score = score(start);

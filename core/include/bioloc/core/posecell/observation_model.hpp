@@ -6,6 +6,7 @@
 
 #include "bioloc/core/laser_scan.hpp"
 #include "bioloc/core/likelihood_grid.hpp"
+#include "bioloc/core/posecell/beam_endpoints.hpp"
 #include "bioloc/core/posecell/brick_field.hpp"
 
 namespace bioloc::posecell {
@@ -27,10 +28,12 @@ struct ObservationOutcome {
 /// For each active cell, p = mean over the used beams of the grid value at the beam
 /// endpoint of (cell centre pose) + scan.sensor_offset + beam, then PC *= (p / max p)^gamma
 /// with max p over the active cells (normalizing first, so the power cannot underflow
-/// the whole network). Endpoint offsets are tabulated per theta layer once per scan, so
-/// one cell costs one grid read per beam. When k_xy is a whole multiple of the grid
-/// resolution (the usual case: 0.1 m cells, 0.05 m map) the offsets are integer offsets
-/// into a copy of the grid padded with its outside value, exact and branch-free;
+/// the whole network). Endpoint offsets are tabulated per active theta layer once per
+/// scan, so one cell costs one grid read per beam. When k_xy is a whole multiple r of the
+/// grid resolution (the usual case: 0.1 m cells, 0.05 m map) the offsets are integer
+/// offsets into a copy of the grid padded with its outside value, exact and branch-free,
+/// whose columns are grouped by residue mod r so that a row of 8 cells reads 8
+/// consecutive floats per beam (one vector load);
 /// otherwise each read computes its grid cell, with bounds checks. The grid's geometry
 /// may differ from the cells': it is read by world position.
 class ObservationModel {
@@ -51,17 +54,25 @@ class ObservationModel {
   void ensurePadding(double reach_m);
   void buildOffsets(const BrickField& field);
   float cellSum(int ix, int iy, int itheta) const;
+  // Integer path: where cell (ix, iy)'s reads start (offsets_ are relative to it).
+  [[nodiscard]] const float* rowBase(int ix, int iy) const {
+    return padded_.data() + static_cast<std::ptrdiff_t>(iy * ratio_ + pad_) * padded_width_ + ix;
+  }
   void rowSums(int ix0, int iy, int itheta, float* sums) const;
 
   LikelihoodGrid grid_;
   PoseCellGeometry cells_;
   int ratio_ = 0;  // k_xy / resolution when whole (and origins agree), else 0
-  // Padded copy for the integer path.
+  // Integer path: the grid padded with its outside value, columns split by residue
+  // modulo ratio_ (ratio_ planes of padded_width_ columns), so that the 8 cells of a row
+  // read 8 consecutive floats per beam.
   std::vector<float> padded_;
   int pad_ = -1;
-  int padded_width_ = 0;
+  int padded_width_ = 0;              // columns per residue plane
+  std::ptrdiff_t residue_plane_ = 0;  // floats per residue plane
   // Per scan.
   std::vector<std::size_t> beams_;
+  BeamEndpoints endpoints_;
   std::vector<double> end_x_;  // beam endpoints in the robot frame, metres
   std::vector<double> end_y_;
   std::vector<std::uint8_t> layer_needed_;

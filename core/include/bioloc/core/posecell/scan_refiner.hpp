@@ -6,6 +6,7 @@
 #include "bioloc/core/laser_scan.hpp"
 #include "bioloc/core/likelihood_grid.hpp"
 #include "bioloc/core/pose2d.hpp"
+#include "bioloc/core/posecell/beam_endpoints.hpp"
 
 namespace bioloc::posecell {
 
@@ -47,6 +48,7 @@ class ScanRefiner {
 
   LikelihoodGrid field_;
   std::vector<std::size_t> beams_;
+  BeamEndpoints endpoints_;
   std::vector<double> end_x_;  // robot frame, metres
   std::vector<double> end_y_;
 };

@@ -1,0 +1,199 @@
+#!/usr/bin/python3
+"""Scaling plots for docs/PERFORMANCE.md from Google Benchmark JSON output.
+
+Reads the JSON files written by the commands in docs/PERFORMANCE.md:
+  bench_posecell --benchmark_out=DIR/posecell.json --benchmark_out_format=json ...
+  bench_roofline, bench_mcl, bench_likelihood_grid likewise (roofline.json, mcl.json,
+  likelihood_grid.json). Missing files are skipped. Medians are used when the runs were
+  repeated (aggregate "median"), else the single run.
+
+Usage: /usr/bin/python3 scripts/plot_performance.py DIR [OUT_DIR=docs/img]
+(matplotlib is installed for /usr/bin/python3.)
+"""
+import json
+import os
+import sys
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+UNIT_MS = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
+
+
+def load(path):
+    """{run_name: milliseconds}, medians preferred."""
+    if not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        data = json.load(f)
+    single, median = {}, {}
+    for b in data.get("benchmarks", []):
+        if b.get("error_occurred"):
+            continue
+        name = b.get("run_name", b["name"])
+        ms = b["real_time"] * UNIT_MS[b.get("time_unit", "ns")]
+        if b.get("run_type") == "aggregate":
+            if b.get("aggregate_name") == "median":
+                median[name] = (ms, b)
+        else:
+            single.setdefault(name, (ms, b))
+    single.update(median)
+    return single
+
+
+def parts(name):
+    """'BM_Scaled/full/1000/90/1/iterations:2/manual_time' -> ['BM_Scaled','full','1000',...]"""
+    return [p for p in name.split("/") if ":" not in p and p not in ("manual_time", "real_time")]
+
+
+def save(fig, out_dir, name):
+    path = os.path.join(out_dir, name)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    print("wrote", path)
+
+
+def plot_posecell_scaling(runs, roofline, out_dir):
+    series = defaultdict(list)  # (stage, threads) -> [(cells, ms)]
+    for name, (ms, _) in runs.items():
+        p = parts(name)
+        if p[0] != "BM_Scaled":
+            continue
+        stage, cells, threads = p[1], int(p[2]), int(p[4])
+        series[(stage, threads)].append((cells, ms))
+    for name, (ms, _) in roofline.items():
+        p = parts(name)
+        if p[0] == "BM_RooflineScaled" and p[4] == "0":
+            series[("gather roofline", int(p[3]))].append((int(p[1]), ms))
+    if not series:
+        return
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
+    for ax, threads in zip(axes, (1, 2)):
+        for (stage, t), pts in sorted(series.items()):
+            if t != threads:
+                continue
+            pts.sort()
+            style = "k--" if stage == "gather roofline" else "-o"
+            ax.loglog([c for c, _ in pts], [m for _, m in pts], style, label=stage, markersize=4)
+        ax.axhline(100, color="grey", lw=0.8, ls=":", label="100 ms (global target)")
+        ax.set_title(f"pose-cell stages, {threads} thread{'s' if threads > 1 else ''}, 90 beams")
+        ax.set_xlabel("active cells")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].set_ylabel("ms per call (median wall time)")
+    axes[1].legend(fontsize=8)
+    save(fig, out_dir, "perf-posecell-scaling.png")
+
+    speed = []
+    one = {c: m for c, m in series.get(("full", 1), [])}
+    for c, m in sorted(series.get(("full", 2), [])):
+        if c in one:
+            speed.append((c, one[c] / m))
+    if speed:
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        ax.semilogx([c for c, _ in speed], [s for _, s in speed], "-o")
+        ax.axhline(1.7, color="grey", ls=":", label="target 1.7x")
+        ax.set_xlabel("active cells")
+        ax.set_ylabel("full step: 1-thread / 2-thread time")
+        ax.set_ylim(0, 2.2)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend()
+        save(fig, out_dir, "perf-speedup.png")
+
+
+def plot_beams(runs, roofline, out_dir):
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    drawn = False
+    for label, prefix, source in (("observe, tracking packet", "BM_Tracking", runs),
+                                  ("full step, tracking packet", "BM_Tracking", runs),
+                                  ("gather roofline (coherent)", "BM_RooflineTracking", roofline)):
+        pts = []
+        for name, (ms, _) in source.items():
+            p = parts(name)
+            if p[0] != prefix:
+                continue
+            if prefix == "BM_Tracking":
+                if p[1] != label.split(",")[0].replace("full step", "full"):
+                    continue
+                beams, threads = int(p[2]), int(p[3])
+            else:
+                if p[3] != "0":
+                    continue
+                beams, threads = int(p[1]), int(p[2])
+            if threads == 1:
+                pts.append((beams, ms * 1e3))
+        if pts:
+            pts.sort()
+            ax.loglog([b for b, _ in pts], [u for _, u in pts], "-o", label=label, markersize=4)
+            drawn = True
+    if not drawn:
+        plt.close(fig)
+        return
+    ax.axhline(100, color="grey", lw=0.8, ls=":", label="0.1 ms target")
+    ax.set_xlabel("beams")
+    ax.set_ylabel("µs (median, 1 thread)")
+    ax.set_title("tracking (1 017 cells) by beams")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    save(fig, out_dir, "perf-beams.png")
+
+
+def plot_mcl(runs, out_dir):
+    series = defaultdict(list)
+    for name, (ms, _) in runs.items():
+        p = parts(name)
+        if len(p) >= 2 and p[0].startswith("mcl"):
+            series[p[0][3:]].append((int(p[1]), ms))
+    if not series:
+        return
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    for stage, pts in sorted(series.items()):
+        pts.sort()
+        ax.loglog([n for n, _ in pts], [m for _, m in pts], "-o", label=stage, markersize=4)
+    ax.set_xlabel("particles")
+    ax.set_ylabel("ms per call (median)")
+    ax.set_title("MCL stages (20 m room, 60 of 360 beams)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    save(fig, out_dir, "perf-mcl-scaling.png")
+
+
+def plot_grid(runs, out_dir):
+    series = defaultdict(list)
+    for name, (ms, _) in runs.items():
+        p = parts(name)
+        if len(p) >= 2 and p[0].startswith("BM_"):
+            series[p[0][3:]].append((int(p[1]), ms))
+    if not series:
+        return
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    for stage, pts in sorted(series.items()):
+        pts.sort()
+        ax.loglog([n for n, _ in pts], [m for _, m in pts], "-o", label=stage, markersize=4)
+    ax.set_xlabel("map side (m), square, 0.05 m cells")
+    ax.set_ylabel("ms (median)")
+    ax.set_title("likelihood-grid precompute")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    save(fig, out_dir, "perf-likelihood-grid.png")
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    src = sys.argv[1]
+    out_dir = sys.argv[2] if len(sys.argv) > 2 else "docs/img"
+    os.makedirs(out_dir, exist_ok=True)
+    posecell = load(os.path.join(src, "posecell.json"))
+    roofline = load(os.path.join(src, "roofline.json"))
+    plot_posecell_scaling(posecell, roofline, out_dir)
+    plot_beams(posecell, roofline, out_dir)
+    plot_mcl(load(os.path.join(src, "mcl.json")), out_dir)
+    plot_grid(load(os.path.join(src, "likelihood_grid.json")), out_dir)
+
+
+if __name__ == "__main__":
+    main()
