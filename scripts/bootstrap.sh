@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages bioloc builds against, and only those that are missing.
+# clang and its runtime (libFuzzer, sanitizers) are for CI's fuzz job (scripts/fuzz.sh).
 # Idempotent: on a machine that has everything it installs nothing and needs no network.
 set -euo pipefail
 
@@ -9,6 +10,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib
+  clang libclang-rt-dev
 )
 
 missing=()

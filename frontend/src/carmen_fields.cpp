@@ -110,11 +110,20 @@ std::size_t FieldCursor::count(const char* name) {
 
 std::string_view FieldCursor::word() { return take("word"); }
 
+double FieldCursor::coordinate(const char* name) {
+  const double value = finite(name);
+  if (std::abs(value) > kMaxPoseCoordinate) {
+    fail("field " + std::to_string(next_) + " (" + name +
+         ") is absurd: " + quoteField(fields_[next_ - 1]) + " m (limit 1e9 m)");
+  }
+  return value;
+}
+
 Pose2D FieldCursor::pose(const char* name) {
   const std::string prefix = *name == '\0' ? std::string() : std::string(name) + "_";
   Pose2D p;
-  p.x = finite((prefix + "x").c_str());
-  p.y = finite((prefix + "y").c_str());
+  p.x = coordinate((prefix + "x").c_str());
+  p.y = coordinate((prefix + "y").c_str());
   p.theta = finite((prefix + "theta").c_str());
   return p;
 }

@@ -16,6 +16,11 @@ namespace bioloc::carmen::detail {
 /// @brief Limit on num_readings / num_remissions: a larger count is a corrupt line.
 inline constexpr long long kMaxReadings = 100000;
 
+/// @brief Limit on |x| and |y| of a pose, metres (25 times around the Earth): beyond it a
+/// pose is corrupt, and differences of poses (odometry steps, sensor offsets) could
+/// overflow to inf/NaN. Within it every difference of two poses is finite.
+inline constexpr double kMaxPoseCoordinate = 1e9;
+
 /// @brief A cursor over the fields of a line; field 1 is the message type.
 class FieldCursor {
  public:
@@ -43,8 +48,11 @@ class FieldCursor {
   std::size_t count(const char* name);
   /// @brief The next field as-is.
   std::string_view word();
-  /// @brief The next three fields as a pose (x y theta), all finite; name prefixes the
-  /// field names in errors ("laser" -> laser_x), "" for none.
+  /// @brief The next field as a position coordinate: finite and within kMaxPoseCoordinate.
+  double coordinate(const char* name);
+  /// @brief The next three fields as a pose (x y theta), all finite, x and y within
+  /// kMaxPoseCoordinate; name prefixes the field names in errors ("laser" -> laser_x), "" for
+  /// none.
   Pose2D pose(const char* name);
   /// @brief The next three fields as `ipc_timestamp ipc_hostname logger_timestamp`.
   MessageStamps stamps();

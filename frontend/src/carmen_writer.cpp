@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "atomic_file.hpp"
+#include "carmen_fields.hpp"
 #include "carmen_line_parser.hpp"
 #include "text_fields.hpp"
 
@@ -78,6 +79,10 @@ class LineBuilder {
     text_ += value;
   }
   void pose(const Pose2D& p, const char* name) {
+    // What LogReader would refuse as absurd is refused here, so every log written reads.
+    if (std::abs(p.x) > detail::kMaxPoseCoordinate || std::abs(p.y) > detail::kMaxPoseCoordinate) {
+      reject(type_, std::string(name) + " lies beyond 1e9 m");
+    }
     number(p.x, name);
     number(p.y, name);
     number(p.theta, name);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -88,6 +89,28 @@ Trajectory readTum(const std::filesystem::path& path) {
     trajectory.push_back(pose);
   }
   return trajectory;
+}
+
+std::size_t sortByStamp(Trajectory& trajectory) {
+  std::size_t out_of_order = 0;
+  double latest = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    const double stamp = trajectory[i].stamp;
+    // A NaN would break the sort's ordering; writeTum reports it.
+    if (!std::isfinite(stamp)) {
+      throw std::invalid_argument("sortByStamp: stamp of pose " + std::to_string(i) +
+                                  " is not finite");
+    }
+    // Counted against the latest stamp so far: after a clock that jumps back, every pose
+    // until it passes the jump again is out of order.
+    if (stamp < latest) ++out_of_order;
+    latest = std::max(latest, stamp);
+  }
+  if (out_of_order > 0) {
+    std::stable_sort(trajectory.begin(), trajectory.end(),
+                     [](const StampedPose& a, const StampedPose& b) { return a.stamp < b.stamp; });
+  }
+  return out_of_order;
 }
 
 void writeTum(const std::filesystem::path& path, const Trajectory& trajectory) {

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "bioloc/core/error.hpp"
+#include "bioloc/maps/map_size_limit.hpp"
 #include "bioloc/maps/ray_caster.hpp"
 
 namespace bioloc {
@@ -72,8 +73,11 @@ GridGeometry boundingGeometry(const std::vector<PosedScan>& scans, const LogOdds
   // Snap the origin to a multiple of the resolution so maps of one place line up.
   g.origin_x = std::floor((min_x - p.margin) / p.resolution) * p.resolution;
   g.origin_y = std::floor((min_y - p.margin) / p.resolution) * p.resolution;
-  g.width = static_cast<int>(std::ceil((max_x + p.margin - g.origin_x) / p.resolution));
-  g.height = static_cast<int>(std::ceil((max_y + p.margin - g.origin_y) / p.resolution));
+  const double width = std::ceil((max_x + p.margin - g.origin_x) / p.resolution);
+  const double height = std::ceil((max_y + p.margin - g.origin_y) / p.resolution);
+  checkMapSize(width, height, "scans");  // before the int conversion can overflow
+  g.width = static_cast<int>(width);
+  g.height = static_cast<int>(height);
   return g;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bioloc/core/error.hpp"
+#include "bioloc/maps/map_size_limit.hpp"
 #include "bioloc/maps/octomap_reader.hpp"
 #include "octomap_tree_dispatch.hpp"
 
@@ -91,6 +92,8 @@ OccupancyGrid slice(const Tree& tree, const OctomapSliceParams& params) {
   const double res = tree.getResolution();
   const double cell = params.resolution > 0.0 ? params.resolution : res;
   const double ratio = params.resolution > 0.0 ? res / cell : 1.0;  // cells per voxel
+  // A fine slice resolution over a wide tree is refused before cellSpan converts to int.
+  checkMapSize((x_hi - x_lo) * ratio + 1.0, (y_hi - y_lo) * ratio + 1.0, "OctoMap slice");
   GridGeometry g;
   g.origin_x = x_lo * res;
   g.origin_y = y_lo * res;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "bioloc/core/error.hpp"
+#include "bioloc/maps/map_size_limit.hpp"
 
 namespace bioloc {
 namespace {
@@ -214,6 +215,7 @@ PgmImage parsePgm(std::string_view bytes, const std::string& source) {
                                  std::to_string(height) + " but the file holds only " +
                                  std::to_string(bytes.size()) + " bytes");
   }
+  checkMapSize(width, height, source);
   image.samples.assign(static_cast<std::size_t>(count), 0);
   if (binary) {
     if (!header.consumeSingleSpace()) {

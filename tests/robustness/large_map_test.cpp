@@ -8,8 +8,14 @@
 
 #include <chrono>
 #include <fstream>
+#include <limits>
 #include <string>
+#include <vector>
 
+#include "bioloc/core/error.hpp"
+#include "bioloc/maps/log_odds_mapper.hpp"
+#include "bioloc/maps/map_size_limit.hpp"
+#include "bioloc/maps/pgm_io.hpp"
 #include "bioloc/maps/ros_map_io.hpp"
 #include "robustness_support.hpp"
 
@@ -131,6 +137,45 @@ TEST(LargeMap, HundredMetresAtTwoCentimetresFitsTheBudget) {
     EXPECT_LT(load_peak, kLoadBudgetMiB);
     EXPECT_LT(run_peak, kLocalizerBudgetMiB);
   }
+}
+
+TEST(MapSizeLimit, RefusesMapsBeyondTheCellLimit) {
+  EXPECT_NO_THROW(checkMapSize(8192, 16384, "m"));  // exactly 2^27 cells
+  EXPECT_THROW(checkMapSize(8192, 16385, "m"), InputError);
+  EXPECT_THROW(checkMapSize(std::numeric_limits<double>::infinity(), 1, "m"), InputError);
+  EXPECT_THROW(checkMapSize(std::numeric_limits<double>::quiet_NaN(), 1, "m"), InputError);
+  try {
+    checkMapSize(1e6, 1e6, "big.pgm", 2);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), "big.pgm");
+    EXPECT_EQ(e.line(), 2u);
+  }
+}
+
+TEST(MapSizeLimit, MappingAtAFineResolutionIsRefusedBeforeAllocating) {
+  // Two scans 2 km apart mapped at 1 cm: 4e10 cells (40 GB of log-odds alone), and sides
+  // beyond int. A clear InputError, not std::bad_alloc or an int overflow.
+  std::vector<PosedScan> scans;
+  for (const double at : {0.0, 2000.0}) {
+    PosedScan s;
+    s.robot_pose = {at, at, 0.0};
+    s.scan = castScan(asymmetricRoom().map, {1.0, 3.0, 0.0}, 0.0);
+    scans.push_back(s);
+  }
+  LogOddsMapperParams params;
+  params.resolution = 0.01;
+  EXPECT_THROW(buildOccupancyMap(scans, params), InputError);
+  params.resolution = 1e-7;  // 2e10 cells per side: beyond int
+  EXPECT_THROW(buildOccupancyMap(scans, params), InputError);
+}
+
+TEST(LargeMap, PgmHeaderBeyondTheCellLimitIsRefused) {
+  // 11586 x 11586 = 2^27 + 2^14 cells, with every byte the header promises.
+  const std::string header = "P5\n11586 11586\n255\n";
+  std::string bytes = header;
+  bytes.resize(header.size() + 11586ull * 11586ull, '\xfe');
+  EXPECT_THROW(parsePgm(bytes, "big.pgm"), InputError);
 }
 
 }  // namespace

@@ -98,16 +98,17 @@ TEST(MapFaultsMcl, FreeIslandInUnknownSpaceStaysFinite) {
   expectOnePosePerScan(r, scans);
 }
 
-// DISABLED: the map passes runLocalization's "has a free cell" check, but the pose-cell
-// localizer throws ConfigError "the free mask has no free cell inside the map": freeCells()
-// (activity_init.cpp) samples the mask only at pose-cell centres (0.1 m cells on a 0.05 m
-// map), which miss this cell. Narrow free corridors lose cells the same way. Desired: a
-// pose cell is free when any map cell it covers is free, so every map that has free space
-// localizes; or else runLocalization's check uses the same rule and reports an InputError.
-TEST(MapFaultsPoseCell, DISABLED_FreeIslandInUnknownSpaceStaysFinite) {
+// The pose cells used to throw ConfigError here: freeCells() samples the mask at pose-cell
+// centres (0.1 m cells on a 0.05 m map), which miss this cell. When no centre is free it
+// now takes the pose cell holding each free map cell, so every map with free space
+// localizes.
+TEST(MapFaultsPoseCell, FreeIslandInUnknownSpaceStaysFinite) {
   std::vector<LogScan> scans;
   const LocalizationRunResult r = runOnFreeIsland(Method::PoseCell, scans);
   expectOnePosePerScan(r, scans);
+  // A global start on the island: the belief lies in the pose cell holding map cell (20, 60).
+  EXPECT_NEAR(r.trajectory.front().pose.x, 1.025, 0.1);
+  EXPECT_NEAR(r.trajectory.front().pose.y, 3.025, 0.1);
 }
 
 TEST_P(MapFaults, TrackingStartOffTheMapStaysFinite) {

@@ -84,12 +84,10 @@ TEST(OdometryFaultsMcl, HugeFiniteMotionStaysFinite) {
   }
 }
 
-// DISABLED: path integration allocates scratch in proportion to the shift in cells (the
-// spread of the per-layer offsets, axis_pass.cpp applyAxisPass: `length = kE + hi - lo`):
-// a 1e5 m step takes ~1.4 GB, 1e7 m throws std::bad_alloc and 1e9 m std::length_error.
-// Desired: the same as a jump off the map, activity leaves the network and it
-// re-initializes (a shift beyond the network's extent clears the field directly).
-TEST(OdometryFaultsPoseCell, DISABLED_HugeFiniteMotionReinitializes) {
+// A step longer than the network moves every cell off it, as a jump off the map does: the
+// network is cleared before path integration (whose scratch grows with the shift: 1e7 m
+// used to throw std::bad_alloc, 1e9 m std::length_error) and re-initializes, counted.
+TEST(OdometryFaultsPoseCell, HugeFiniteMotionReinitializes) {
   for (const double m : {1e7, 1e12}) {
     SCOPED_TRACE(m);
     const World& world = asymmetricRoom();
@@ -98,6 +96,8 @@ TEST(OdometryFaultsPoseCell, DISABLED_HugeFiniteMotionReinitializes) {
       EXPECT_TRUE(isUsable(e));
     }
     EXPECT_GE(localizer.reinitializations(), 1u);
+    ASSERT_TRUE(localizer.lastReinitialization().has_value());
+    EXPECT_EQ(localizer.lastReinitialization()->update, 11u);  // the jump's update
   }
 }
 
@@ -120,10 +120,9 @@ TEST(OdometryFaultsMcl, NonFiniteMotionIsAClearError) {
   expectNonFiniteMotionIsAClearError(*localizer);
 }
 
-// DISABLED: PoseCellLocalizer::update accepts a NaN motion and path integration casts
-// NaN shifts to int (path_integrator.cpp twoTapShift: undefined behaviour; UBSan reports
-// it). Desired: ConfigError, as MclLocalizer does.
-TEST(OdometryFaultsPoseCell, DISABLED_NonFiniteMotionIsAClearError) {
+// A NaN motion used to reach path integration, which cast NaN shifts to int (undefined
+// behaviour). Now PoseCellNetwork::step rejects it first, as MclLocalizer does.
+TEST(OdometryFaultsPoseCell, NonFiniteMotionIsAClearError) {
   auto localizer = makeLocalizer(Method::PoseCell);
   expectNonFiniteMotionIsAClearError(*localizer);
 }
@@ -174,19 +173,34 @@ TEST_P(OdometryFaults, TimeGoingBackwardsGivesOnePosePerScan) {
   expectOnePosePerScan(r, scans);
 }
 
-// DISABLED: a run over a log whose clock goes backwards produces a trajectory writeTum
-// refuses (std::invalid_argument, "stamp ... lower than the previous one"), so `bioloc
-// localize` loses the whole run at the very end. Desired: the run's output can always be
-// written, e.g. runLocalization skips scans whose stamp is lower than the last one with a
-// counted warning (LocalizationRunResult::skipped_scans), or the reader rejects the line.
-TEST_P(OdometryFaults, DISABLED_TrajectoryOfABackwardsClockCanBeWritten) {
+// A run over a log whose clock goes backwards answers every scan at its own stamp, out of
+// order, which writeTum refuses. sortByStamp puts the trajectory in stamp order and counts
+// the poses that were out of order (the warning `bioloc localize` prints); every pose is
+// written with its own stamp and reads back.
+TEST_P(OdometryFaults, TrajectoryOfABackwardsClockCanBeWritten) {
   ScratchDir dir;
   std::vector<LogScan> scans = driveScans(20);
   for (std::size_t k = 10; k < scans.size(); ++k) scans[k].scan.stamp -= 5.0;
   writeLog(dir.file("run.log"), scans);
-  const LocalizationRunResult r =
+  LocalizationRunResult r =
       runLocalization(asymmetricRoom().map, dir.file("run.log"), runOptions(GetParam()));
-  EXPECT_NO_THROW(writeTum(dir.file("est.tum"), r.trajectory));
+  const Trajectory in_run_order = r.trajectory;
+  EXPECT_THROW(writeTum(dir.file("est.tum"), r.trajectory), std::invalid_argument);
+  EXPECT_EQ(sortByStamp(r.trajectory), 10u);  // the 10 scans after the jump back
+  ASSERT_NO_THROW(writeTum(dir.file("est.tum"), r.trajectory));
+  const Trajectory read = readTum(dir.file("est.tum"));
+  ASSERT_EQ(read.size(), scans.size());
+  // The second half (stamps -4.0 .. -3.1) comes first, each half in run order.
+  for (std::size_t k = 0; k < read.size(); ++k) {
+    const StampedPose& expected = in_run_order[(k + 10) % 20];
+    EXPECT_NEAR(read[k].stamp, expected.stamp, 1e-6) << k;
+    EXPECT_NEAR(read[k].pose.x, expected.pose.x, 1e-6) << k;
+    EXPECT_NEAR(read[k].pose.y, expected.pose.y, 1e-6) << k;
+  }
+  // A sorted trajectory is left alone.
+  const Trajectory sorted = r.trajectory;
+  EXPECT_EQ(sortByStamp(r.trajectory), 0u);
+  for (std::size_t k = 0; k < sorted.size(); ++k) EXPECT_EQ(r.trajectory[k].stamp, sorted[k].stamp);
 }
 
 TEST(OdometryFaultsRun, PoseCellJumpInTheLogIsReportedAsAReinitialization) {
@@ -201,12 +215,11 @@ TEST(OdometryFaultsRun, PoseCellJumpInTheLogIsReportedAsAReinitialization) {
   EXPECT_GE(r.reinitializations, 1u);
 }
 
-// DISABLED: CARMEN accepts any finite pose, and between() of ODOM poses near +/-1e308
-// overflows to inf/NaN: MCL then throws ConfigError ("MCL odometry motion must be finite",
-// no file or line) and the pose-cell network integrates a non-finite shift. Desired: the
-// log is rejected with an InputError naming the file and line, or the scan is skipped with
-// a counted warning.
-TEST_P(OdometryFaults, DISABLED_OverflowingOdometryInALogIsAnInputError) {
+// ODOM/laser poses near +/-1e308 are finite, but their difference overflows to inf/NaN
+// (MCL used to throw a ConfigError without file or line, the pose cells integrated a
+// non-finite shift). The CARMEN reader now rejects pose coordinates beyond 1e9 m, naming
+// the file and the line.
+TEST_P(OdometryFaults, OverflowingOdometryInALogIsAnInputError) {
   ScratchDir dir;
   std::vector<LogScan> scans = driveScans(6);
   scans[3].odom = {1e308, 1e308, 0.0};
@@ -215,8 +228,13 @@ TEST_P(OdometryFaults, DISABLED_OverflowingOdometryInALogIsAnInputError) {
     std::ofstream log(dir.file("run.log"));
     for (const LogScan& s : scans) log << robotLaser1Line(s.odom, s.scan);
   }
-  EXPECT_THROW(runLocalization(asymmetricRoom().map, dir.file("run.log"), runOptions(GetParam())),
-               InputError);
+  try {
+    runLocalization(asymmetricRoom().map, dir.file("run.log"), runOptions(GetParam()));
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), dir.file("run.log").string());
+    EXPECT_EQ(e.line(), 4u) << e.what();  // the first overflowing pose
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(BothLocalizers, OdometryFaults,

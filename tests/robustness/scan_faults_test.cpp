@@ -203,13 +203,43 @@ TEST(ScanFaultsMcl, AstronomicalRangesStayFinite) {
   expectAstronomicalRangesStayFinite(Method::Mcl, 1e38);
 }
 
-// DISABLED: segfault. observation_model.cpp prepareScan/ensurePadding: the reach of 1e30 m
-// overflows `static_cast<int>(std::ceil(reach_m / g.resolution))` (undefined behaviour), the
-// padding is not grown, and buildOffsets' int32 offsets then index far outside `padded_`
-// (rowSums reads out of bounds). Any valid beam longer than ~1e8 m at 0.05 m triggers it; a
-// CARMEN ROBOTLASER1 line with maximum_range 1e300 and a range of 1e30 reaches it.
-TEST(ScanFaultsPoseCell, DISABLED_AstronomicalRangesStayFinite) {
+// Ranges of 1e30 m used to crash the pose cells (segfault): the observation's padding
+// overflowed int and its endpoint offsets indexed far outside the padded grid. Now
+// PoseCellNetwork::step shortens every beam that cannot reach the map from any cell to
+// the network's reach, where it scores the same outside value.
+TEST(ScanFaultsPoseCell, AstronomicalRangesStayFinite) {
   expectAstronomicalRangesStayFinite(Method::PoseCell, kInf);
+}
+
+// A beam the map cannot see from any cell scores the outside value, however long it is:
+// the network runs bit for bit as on a scan whose such beams end just off the map (10.15 m
+// in the 8 m x 6 m room, whose diagonal is 10 m).
+TEST(ScanFaultsPoseCell, AstronomicalRangesScoreLikeBeamsJustOffTheMap) {
+  const World& world = asymmetricRoom();
+  const std::vector<Pose2D> path = truePath(12);
+  PoseCellParams params = testPoseCellParams();
+  params.max_beams = 0;  // every beam, so the same beams are used in both runs
+  PoseCellNetwork astronomical(world.field, params);
+  PoseCellNetwork just_off(world.field, params);
+  astronomical.initializeGaussian(path.front(), 0.2, 0.1);
+  just_off.initializeGaussian(path.front(), 0.2, 0.1);
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    LaserScan a = castScan(world.map, path[k], 0.1 * static_cast<double>(k));
+    a.range_max = kInf;
+    LaserScan b = a;
+    for (std::size_t i = 0; i < a.ranges.size(); i += 3) {
+      a.ranges[i] = i % 2 == 0 ? 1e30f : 1e6f;
+      b.ranges[i] = 10.15f;
+    }
+    const Pose2D motion = k == 0 ? Pose2D{} : between(path[k - 1], path[k]);
+    astronomical.step(motion, &a);
+    just_off.step(motion, &b);
+    ASSERT_FALSE(astronomical.empty()) << "scan " << k;
+    ASSERT_EQ(astronomical.activeCellCount(), just_off.activeCellCount()) << "scan " << k;
+    ASSERT_EQ(astronomical.activity().sum(), just_off.activity().sum()) << "scan " << k;
+    ASSERT_EQ(astronomical.lastPacket().pose.x, just_off.lastPacket().pose.x) << "scan " << k;
+    ASSERT_EQ(astronomical.lastPacket().pose.y, just_off.lastPacket().pose.y) << "scan " << k;
+  }
 }
 
 // A sensor offset that is not finite: between() of two huge CARMEN poses overflows.
@@ -225,12 +255,31 @@ TEST(ScanFaultsMcl, NonFiniteSensorOffsetStaysFinite) {
   expectNonFiniteSensorOffsetStaysFinite(Method::Mcl);
 }
 
-// DISABLED: segfault. observation_model.cpp buildOffsets casts NaN endpoint offsets to
-// int32 (`static_cast<std::int32_t>(std::floor(half + dx))`, undefined behaviour) and
-// cellSum/rowSums read at the resulting offsets. Desired: beams whose endpoint is not
-// finite are dropped like invalid beams (or the scan is rejected with a clear error).
-TEST(ScanFaultsPoseCell, DISABLED_NonFiniteSensorOffsetStaysFinite) {
-  expectNonFiniteSensorOffsetStaysFinite(Method::PoseCell);
+// A NaN sensor offset used to crash the pose cells (NaN endpoint offsets cast to int).
+// The pose cells have no use for a scan whose endpoints are all undefined: an InputError
+// naming the scan, the network left as it was and usable with the next scan.
+TEST(ScanFaultsPoseCell, NonFiniteOrAbsurdSensorOffsetIsAnInputError) {
+  const World& world = asymmetricRoom();
+  auto localizer = makeLocalizer(Method::PoseCell);
+  const Pose2D start = truePath(1).front();
+  localizer->initializeGaussian(start, 0.2, 0.1);
+  localizer->update({}, castScan(world.map, start, 0.0));
+  const PoseEstimate before = localizer->estimate();
+  // Not finite, or finite but absurd (a LiDAR 1e30 m from the robot).
+  for (const Pose2D offset : {Pose2D{kNaN, 0.0, 0.0}, Pose2D{0.0, kInf, 0.0},
+                              Pose2D{0.0, 0.0, kNaN}, Pose2D{1e30, 0.0, 0.0}}) {
+    LaserScan scan = castScan(world.map, start, 0.1);
+    scan.sensor_offset = offset;
+    EXPECT_THROW(localizer->update({}, scan), InputError);
+  }
+  LaserScan bad_angles = castScan(world.map, start, 0.1);
+  bad_angles.angle_increment = kNaN;
+  EXPECT_THROW(localizer->update({}, bad_angles), InputError);
+  EXPECT_EQ(localizer->estimate().pose.x, before.pose.x);
+  EXPECT_EQ(localizer->estimate().pose.y, before.pose.y);
+  localizer->update({}, castScan(world.map, start, 0.2));
+  EXPECT_TRUE(isUsable(localizer->estimate()));
+  EXPECT_LT(distance(localizer->estimate().pose, start), kTrackingTolerance);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothLocalizers, ScanFaults, testing::Values(Method::PoseCell, Method::Mcl),

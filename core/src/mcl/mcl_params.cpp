@@ -48,6 +48,10 @@ void validateMclParams(const MclParams& p) {
   require(finite(p.alpha4) && p.alpha4 >= 0.0, "alpha4 must be finite and >= 0");
   require(p.min_particles >= 1, "min_particles must be >= 1");
   require(p.max_particles >= p.min_particles, "max_particles must be >= min_particles");
+  // The filter holds about 150 bytes per particle from construction on (poses, weights,
+  // resampling and clustering scratch): 10 million is 1.5 GB, far beyond any AMCL setting.
+  require(p.max_particles <= kMaxParticles,
+          "max_particles must be <= " + std::to_string(kMaxParticles) + " (memory bound)");
   require(finite(p.kld_err) && p.kld_err > 0.0, "kld_err must be finite and > 0");
   require(finite(p.kld_z), "kld_z must be finite");
   require(finite(p.z_hit) && p.z_hit >= 0.0, "z_hit must be finite and >= 0");

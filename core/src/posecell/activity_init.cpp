@@ -7,18 +7,43 @@
 
 namespace bioloc::posecell {
 
+namespace {
+
+// Marks the pose cell holding each free map cell's centre. Centre sampling misses a free
+// map cell that is smaller than a pose cell and not under its centre; this catches it.
+void markPoseCellsOfFreeMapCells(const PoseCellGeometry& geometry,
+                                 const Grid2D<std::uint8_t>& free_mask,
+                                 std::vector<std::uint8_t>& free) {
+  const GridGeometry& mg = free_mask.geometry;
+  for (int my = 0; my < mg.height; ++my) {
+    for (int mx = 0; mx < mg.width; ++mx) {
+      if (free_mask.cells[mg.offset(CellIndex{mx, my})] == 0) continue;
+      const Pose2D centre{mg.cellCenterX(mx), mg.cellCenterY(my), 0.0};
+      const CellIndex3 c = geometry.cellOf(centre);
+      if (geometry.containsXY(c.ix, c.iy)) {
+        free[static_cast<std::size_t>(c.iy) * geometry.nx + c.ix] = 1;
+      }
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<std::uint8_t> freeCells(const PoseCellGeometry& geometry,
                                     const Grid2D<std::uint8_t>& free_mask) {
   std::vector<std::uint8_t> free(static_cast<std::size_t>(geometry.nx) * geometry.ny, 0);
   const GridGeometry& mg = free_mask.geometry;
+  bool any = false;
   for (int iy = 0; iy < geometry.ny; ++iy) {
     for (int ix = 0; ix < geometry.nx; ++ix) {
       const CellIndex c = mg.worldToCell(geometry.centerX(ix), geometry.centerY(iy));
       if (mg.contains(c) && free_mask.cells[mg.offset(c)] != 0) {
         free[static_cast<std::size_t>(iy) * geometry.nx + ix] = 1;
+        any = true;
       }
     }
   }
+  if (!any) markPoseCellsOfFreeMapCells(geometry, free_mask, free);
   return free;
 }
 

@@ -5,6 +5,9 @@
 #include "bioloc/core/posecell/activity_init.hpp"
 #include "bioloc/core/posecell/activity_ops.hpp"
 
+#include "activity_cap.hpp"
+#include "step_input_check.hpp"
+
 namespace bioloc {
 namespace {
 
@@ -74,6 +77,7 @@ double PoseCellNetwork::normalize() { return posecell::normalizeActivity(field_)
 
 void PoseCellNetwork::prune() {
   posecell::pruneActivity(field_, static_cast<float>(params_.prune_fraction), workspace_);
+  posecell::capActiveCells(field_, params_.max_active_cells, workspace_);
 }
 
 const posecell::PacketEstimate& PoseCellNetwork::estimatePacket() {
@@ -82,13 +86,14 @@ const posecell::PacketEstimate& PoseCellNetwork::estimatePacket() {
 }
 
 posecell::ObservationOutcome PoseCellNetwork::step(const Pose2D& motion, const LaserScan* scan) {
+  const posecell::CheckedStepInput input = posecell::checkStepInput(motion, scan, field_);
   timings_ = PoseCellStageTimings{};
   const Clock::time_point begin = Clock::now();
   Clock::time_point t = begin;
   posecell::ObservationOutcome outcome;
-  integratePath(motion);
+  integratePath(input.motion);
   timings_.path_integration_ms = millisecondsSince(t);
-  if (scan != nullptr) outcome = observe(*scan);
+  if (input.scan != nullptr) outcome = observe(*input.scan);
   timings_.observation_ms = millisecondsSince(t);
   if (!empty()) {
     excite();

@@ -36,6 +36,9 @@ void validate(const PoseCellParams& p) {
   require(!p.global_inhibition_relative || p.global_inhibition < 1.0, "global_inhibition",
           "< 1 when relative (a fraction of the maximum)");
   require(p.prune_fraction >= 0.0 && p.prune_fraction < 1.0, "prune_fraction", "in [0, 1)");
+  // One pose spreads trilinearly over 2x2x2 cells: a smaller cap would cut every injection.
+  require(p.max_active_cells == 0 || p.max_active_cells >= 8, "max_active_cells",
+          "0 (no cap) or >= 8");
   require(p.packet_threshold_fraction >= 0.0 && p.packet_threshold_fraction <= 1.0,
           "packet_threshold_fraction", "in [0, 1]");
   require(std::isfinite(p.kernel_truncation_sigmas) && p.kernel_truncation_sigmas >= 1.0 &&

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 
 #include "bioloc/core/trajectory.hpp"
@@ -14,6 +15,16 @@ namespace bioloc {
 /// more than 1° from the world z axis) or a stamp lower than the previous one. A ".gz"
 /// file is read transparently.
 Trajectory readTum(const std::filesystem::path& path);
+
+/// @brief Puts a trajectory in stamp order for writeTum: a stable sort, so poses with
+/// equal stamps keep their order and a sorted trajectory is left as it is. Returns how many
+/// poses were out of order (stamp lower than an earlier pose's), 0 when none moved.
+///
+/// For runs on a log whose clock goes backwards: each pose keeps its own stamp, none is
+/// dropped, and the file stays valid TUM (readTum, evo and the TUM tools match poses by
+/// stamp, so the order in the file carries no information). The caller should warn with
+/// the count. Throws std::invalid_argument for a non-finite stamp.
+std::size_t sortByStamp(Trajectory& trajectory);
 
 /// @brief Writes a TUM trajectory atomically (temp file + rename): stamp, x and y with 6
 /// decimals, z = 0, and the quaternion (0, 0, sin(yaw/2), cos(yaw/2)) with 9 decimals.

@@ -15,6 +15,7 @@ posecell:
   global_inhibition: 0.02
   global_inhibition_relative: true
   prune_fraction: 0.001
+  max_active_cells: 16777216
   packet_threshold_fraction: 0.02
   kernel_truncation_sigmas: 3
   refinement: true

@@ -16,6 +16,9 @@ enum class MclSensorModel {
   AmclCube,
 };
 
+/// @brief Resource bound on MclParams::max_particles: validate() rejects larger values.
+inline constexpr std::size_t kMaxParticles = 10'000'000;
+
 /// @brief Parameters of the Monte Carlo Localization baseline.
 ///
 /// Defaults are nav2_amcl's (nav2 parameter names in brackets), except kld_z: see

@@ -12,6 +12,10 @@ namespace bioloc::posecell {
 
 /// @brief Per (ix, iy) of the network (row-major, nx * ny): 1 where the cell's centre lies
 /// in a free cell (nonzero) of `free_mask`, else 0. Centres off the mask are not free.
+/// When no centre lies in free space although the mask has free cells (free space finer
+/// than the pose cells, e.g. one free 5 cm cell under 10 cm pose cells), the pose cells
+/// holding a free map cell's centre are free instead, so every mask with a free cell on
+/// the network gives at least one free pose cell.
 [[nodiscard]] std::vector<std::uint8_t> freeCells(const PoseCellGeometry& geometry,
                                                   const Grid2D<std::uint8_t>& free_mask);
 

@@ -55,6 +55,12 @@ struct PoseCellParams {
 
   /// @brief After normalization, cells below this fraction of the maximum are dropped.
   double prune_fraction = 1e-3;
+  /// @brief Resource bound: after pruning, at most this many cells stay active, the
+  /// strongest (the prune threshold is raised until the count fits); 0 means no cap. The
+  /// default, 2^24 cells (64 MiB of float activity per copy), is above every bundled global
+  /// start (docs/ROBUSTNESS.md). It bounds the steady state: the first step after a global
+  /// start still runs on every free cell.
+  std::size_t max_active_cells = std::size_t{1} << 24;
   /// @brief Packets (connected components) are formed by the cells at or above this
   /// fraction of the maximum; cells below it count towards no packet.
   double packet_threshold_fraction = 0.02;
