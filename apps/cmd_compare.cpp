@@ -19,7 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct CompareOptions {
-  std::string case_dir, output, methods = "posecell,mcl", config, preset = "default";
+  std::string case_dir, output, methods = "posecell,mcl", config, preset = "default", landmarks;
   int runs = 1;
   int threads = 0;
   bool plots = true, quiet = false, global = false;
@@ -101,6 +101,8 @@ void registerCompare(CLI::App& app, CommandRegistry& registry) {
       "--output: <method>-run<k>.tum, <method>-run<k>-errors.csv, results.json, results.csv,\n"
       "and PNG figures (map with trajectories, error over time, convergence or kidnap\n"
       "recovery) when python3-matplotlib is installed. Prints the paper's Table I layout.\n"
+      "Pose cells use the case's landmarks.txt (local view cells) when it has one, or\n"
+      "--landmarks FILE; their injections go to <method>-run<k>-events.csv.\n"
       "Example:\n"
       "  bioloc compare --case data/sim-maze-kidnap --methods posecell,mcl --runs 3 \\\n"
       "                 --output results/kidnap");
@@ -117,6 +119,10 @@ void registerCompare(CLI::App& app, CommandRegistry& registry) {
       ->capture_default_str();
   sub->add_option("--config", o->config, "YAML file of parameters")->check(CLI::ExistingFile);
   sub->add_flag("--global", o->study.global, "Ignore the case's initial pose");
+  sub->add_option("--landmarks", o->landmarks, "Pose cells: this landmarks file, not the case's")
+      ->check(CLI::ExistingFile);
+  sub->add_flag("!--no-landmarks", o->study.use_case_landmarks,
+                "Pose cells: no view cells, even if the case has landmarks");
   sub->add_option("--threads", o->threads, "Worker threads (default: all cores)")
       ->check(CLI::PositiveNumber);
   sub->add_flag("!--no-plots", o->plots, "Do not draw the PNG figures");
@@ -126,6 +132,7 @@ void registerCompare(CLI::App& app, CommandRegistry& registry) {
     for (const std::string& m : o->study.methods) parseLocalizationMethod(m);
     o->study.config = localizationPreset(o->preset);
     if (!o->config.empty()) applyConfigYaml(o->config, o->study.config);
+    if (!o->landmarks.empty()) o->study.landmarks = o->landmarks;
     if (!o->quiet) {
       o->study.progress = [](const std::string& method, int run, int runs, const RunProgress& p) {
         std::fprintf(stderr, "\r  %-8s run %d/%d: %zu scans, %.1f s of log in %.1f s   ",

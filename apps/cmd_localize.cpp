@@ -15,6 +15,7 @@
 #include "bioloc/frontend/case_directory.hpp"
 #include "bioloc/frontend/localization_run.hpp"
 #include "bioloc/frontend/tum_io.hpp"
+#include "bioloc/frontend/view_cell_events.hpp"
 #include "bioloc/maps/map_loader.hpp"
 #include "command_registry.hpp"
 #include "thread_limit.hpp"
@@ -26,9 +27,9 @@ namespace fs = std::filesystem;
 
 struct LocalizeOptions {
   std::string case_dir, map, log, output, method = "posecell", config, preset = "default";
-  std::string summary_json;
+  std::string summary_json, landmarks, events;
   std::vector<double> initial_pose, initial_sigma;
-  bool global = false, quiet = false, dump_config = false;
+  bool global = false, quiet = false, dump_config = false, no_landmarks = false;
   int threads = 0;
   std::optional<std::uint64_t> seed;
   MapLoadOptions map_options;  // the height band of an OctoMap --map
@@ -72,6 +73,12 @@ int runLocalize(const LocalizeOptions& o) {
   }
   if (!o.initial_sigma.empty()) run.initial_sigma = {o.initial_sigma[0], o.initial_sigma[1]};
   if (o.global) run.initial_pose.reset();
+  if (!o.landmarks.empty()) {
+    run.landmarks = o.landmarks;
+  } else if (!o.case_dir.empty() && !o.no_landmarks && fs::exists(dir.landmarks())) {
+    run.landmarks = dir.landmarks();
+  }
+  if (o.no_landmarks) run.landmarks.reset();
   if (!o.quiet) {
     run.progress = [](const RunProgress& p) {
       std::fprintf(stderr, "\r  %zu scans (%zu updates), %.1f s of log in %.1f s wall   ", p.scans,
@@ -101,6 +108,14 @@ int runLocalize(const LocalizeOptions& o) {
     std::printf("%s: all activity died %zu times; re-initialized globally each time\n",
                 o.method.c_str(), r.reinitializations);
   }
+  if (run.landmarks && run.method == LocalizationMethod::PoseCell) {
+    const ViewCellStats& v = r.view_cell_stats;
+    std::printf(
+        "view cells: %zu stored; %zu scans matched against them, %zu recognised, %zu "
+        "hypotheses injected\n",
+        r.view_cells, v.extractions, v.recognitions, v.injections);
+  }
+  if (!o.events.empty()) writeInjectionsCsv(o.events, r.injections);
   if (!o.summary_json.empty()) {
     const nlohmann::json j = {{"method", o.method},
                               {"scans", r.scans},
@@ -111,7 +126,11 @@ int runLocalize(const LocalizeOptions& o) {
                               {"ms_per_update", ms_per_update},
                               {"scans_per_s", scans_per_s},
                               {"threads", thread_count},
-                              {"reinitializations", r.reinitializations}};
+                              {"reinitializations", r.reinitializations},
+                              {"view_cells", r.view_cells},
+                              {"landmark_extractions", r.view_cell_stats.extractions},
+                              {"landmark_recognitions", r.view_cell_stats.recognitions},
+                              {"injections", r.view_cell_stats.injections}};
     std::ofstream out(o.summary_json);
     out << j.dump(2) << '\n';
     if (!out) throw InputError(o.summary_json, "cannot write");
@@ -136,6 +155,10 @@ void registerLocalize(CLI::App& app, CommandRegistry& registry) {
       "case directory. An OctoMap --map (.bt, .ot) is sliced over --z-min..--z-max first\n"
       "(docs/OCTOMAP.md). Parameters: --preset, then --config YAML (docs/PARAMETERS.md);\n"
       "--dump-config prints the result.\n"
+      "Local view cells (pose cells only): landmarks from `bioloc map` (docs/LANDMARKS.md),\n"
+      "given by --landmarks or the case's landmarks.txt, re-inject activity where a familiar\n"
+      "place is recognised while localization is uncertain: this is what recovers from\n"
+      "kidnapping. --no-landmarks runs the bare network; --events writes the injections.\n"
       "Examples:\n"
       "  bioloc localize --case data/sim-maze-tracking --method posecell --output est.tum\n"
       "  bioloc localize --map map.yaml --log run.log --method mcl --preset augmented \\\n"
@@ -171,6 +194,11 @@ void registerLocalize(CLI::App& app, CommandRegistry& registry) {
   sub->add_option("--threads", o->threads, "Worker threads (default: all cores)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--summary-json", o->summary_json, "Write the run's cost figures as JSON");
+  sub->add_option("--landmarks", o->landmarks,
+                  "Pose cells: landmarks file of the view cells (default: the case's)")
+      ->check(CLI::ExistingFile);
+  sub->add_flag("--no-landmarks", o->no_landmarks, "Pose cells: no view cells");
+  sub->add_option("--events", o->events, "Write the view-cell injections as CSV");
   sub->add_flag("--quiet", o->quiet, "No progress line");
   registry.add(sub, [o] { return runLocalize(*o); });
 }

@@ -5,8 +5,11 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "bioloc/core/error.hpp"
+#include "bioloc/frontend/landmark_mapping.hpp"
+#include "bioloc/frontend/localization_config.hpp"
 #include "bioloc/frontend/log_mapping.hpp"
 #include "bioloc/maps/octomap_slicer.hpp"
 #include "bioloc/maps/ros_map_io.hpp"
@@ -16,7 +19,8 @@ namespace bioloc::cli {
 namespace {
 
 struct MapOptions {
-  std::string log, octomap, poses = "laser", output;
+  std::string log, octomap, poses = "laser", output, config;
+  bool landmarks = true;
   std::optional<double> z_min, z_max;
   LogOddsMapperParams params;
 };
@@ -36,7 +40,10 @@ void registerMap(CLI::App& app, CommandRegistry& registry) {
       "OctoMap slicing (--octomap FILE.bt|.ot --z-min A --z-max B): a cell is occupied if an\n"
       "occupied voxel of the height band [A, B] (metres, the OctoMap's frame) overlaps it, free\n"
       "if only free voxels do, unknown otherwise; at the tree's resolution unless --resolution.\n"
-      "Writes DIR/map.yaml and DIR/map.pgm.\n"
+      "Writes DIR/map.yaml and DIR/map.pgm. A log also gives DIR/landmarks.txt: the local\n"
+      "view cells of the mapping pass (corner landmarks, registered where a place is new;\n"
+      "docs/LANDMARKS.md), which `localize` and `compare` use to recover from kidnapping.\n"
+      "Their parameters are the viewcells: section of --config (docs/PARAMETERS.md).\n"
       "Examples:\n"
       "  bioloc map --log data/radish/freiburg-101-corrected.log.gz --poses laser \\\n"
       "             --resolution 0.05 --output maps/fr101\n"
@@ -60,7 +67,13 @@ void registerMap(CLI::App& app, CommandRegistry& registry) {
       ->excludes(octomap);
   sub->add_option("--z-min", o->z_min, "Bottom of the OctoMap height band, m")->needs(octomap);
   sub->add_option("--z-max", o->z_max, "Top of the OctoMap height band, m")->needs(octomap);
-  sub->add_option("--output", o->output, "Directory for map.yaml and map.pgm")->required();
+  sub->add_option("--config", o->config, "YAML parameters; its viewcells: section is used")
+      ->check(CLI::ExistingFile)
+      ->excludes(octomap);
+  sub->add_flag("!--no-landmarks", o->landmarks, "Do not run the view-cell mapping pass")
+      ->excludes(octomap);
+  sub->add_option("--output", o->output, "Directory for map.yaml, map.pgm (and landmarks.txt)")
+      ->required();
   registry.add(sub, [o, resolution] {
     const std::filesystem::path yaml = std::filesystem::path(o->output) / "map.yaml";
     if (!o->octomap.empty()) {
@@ -76,9 +89,12 @@ void registerMap(CLI::App& app, CommandRegistry& registry) {
       return 0;
     }
     if (o->log.empty()) throw ConfigError("give --log (with --poses) or --octomap");
+    LocalizationConfig config;
+    if (!o->config.empty()) applyConfigYaml(o->config, config);
     LogMappingReport report;
-    const OccupancyGrid map =
-        mapFromLog(o->log, parseMappingPoseSource(o->poses), o->params, &report);
+    const std::vector<PosedScan> scans =
+        posedScansFromLog(o->log, parseMappingPoseSource(o->poses), &report);
+    const OccupancyGrid map = buildOccupancyMap(scans, o->params);
     std::filesystem::create_directories(o->output);
     saveRosMap(map, yaml);
     const GridGeometry& g = map.geometry();
@@ -87,6 +103,20 @@ void registerMap(CLI::App& app, CommandRegistry& registry) {
     if (report.scans_skipped > 0)
       std::printf(" (%zu without a pose skipped)", report.scans_skipped);
     std::printf("\n");
+    if (o->landmarks) {
+      LandmarkMappingReport lm;
+      const std::vector<StoredViewCell> cells =
+          viewCellsFromScans(scans, config.posecell.viewcells, &lm);
+      const std::filesystem::path file = std::filesystem::path(o->output) / "landmarks.txt";
+      writeLandmarksFile(file, cells,
+                         "bioloc map: view cells of the mapping pass over " +
+                             std::filesystem::path(o->log).filename().string() + " (--poses " +
+                             std::filesystem::path(o->poses).filename().string() + ")");
+      std::printf(
+          "landmarks %s: %zu view cells from %zu scans (%.1f corners per scan, %zu scans with "
+          "too few corners)\n",
+          file.string().c_str(), cells.size(), lm.scans, lm.corners_per_scan, lm.without_corners);
+    }
     return 0;
   });
 }

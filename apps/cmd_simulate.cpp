@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@ struct SimulateOptions {
   std::string world = "maze";
   std::string scenario = "tracking";
   std::uint64_t seed = 1;
+  std::optional<std::uint64_t> run_seed;
   std::string output;
   double duration = 200.0;
   int beams = 360;
@@ -54,6 +56,7 @@ sim::SimConfig toConfig(const SimulateOptions& o) {
   c.world = o.world;
   c.scenario = sim::parseScenario(o.scenario);
   c.seed = o.seed;
+  c.run_seed = o.run_seed;
   c.duration = o.duration;
   c.lidar.beams = o.beams;
   c.lidar.fov = o.fov_deg * std::numbers::pi / 180.0;
@@ -112,6 +115,10 @@ void registerSimulate(CLI::App& app, CommandRegistry& registry) {
   sub->add_option("--seed", o->seed, "Varies the world's layout and the whole run")
       ->check(wholeNumber())
       ->capture_default_str();
+  sub->add_option("--run-seed", o->run_seed,
+                  "Varies the route and noise but keeps the world of --seed (a second run "
+                  "through the same building, e.g. to map view cells)")
+      ->check(wholeNumber());
   sub->add_option("--output,-o", o->output, "Case directory to write (created if missing)")
       ->required();
   sub->add_option("--duration", o->duration, "Seconds to simulate, up to 3600")

@@ -132,9 +132,12 @@ def main():
             events = os.path.join(out, stem + "-events.csv")
             if os.path.exists(events):
                 with open(events) as f:
-                    for row in csv.DictReader(f):
-                        axes[2].axvline(float(row["stamp"]) - t0, color=COLORS.get(m), lw=0.4,
-                                        alpha=0.5)
+                    stamps = [float(row["stamp"]) - t0 for row in csv.DictReader(f)]
+                if stamps:
+                    # The paper's "landmark curve": when the view cells injected activity.
+                    axes[2].plot(stamps, [0.97] * len(stamps), "v", ms=5, color=COLORS.get(m),
+                                 transform=axes[2].get_xaxis_transform(), ls="none",
+                                 label="%s view-cell injections (%d)" % (m, len(stamps)))
         for k in meta["kidnaps"]:
             for a in axes:
                 a.axvline(k - t0, color="r", ls="--", lw=0.8)
@@ -144,6 +147,7 @@ def main():
         axes[2].set_yscale("log")
         axes[2].set_xlabel("time [s]")
         axes[0].legend(fontsize=8)
+        axes[2].legend(fontsize=8, loc="center right")
         axes[0].set_title("Recovery from kidnapping (red: kidnaps)")
         fig.savefig(os.path.join(out, "kidnap.png"), dpi=90, bbox_inches="tight")
         plt.close(fig)

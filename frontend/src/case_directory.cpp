@@ -174,6 +174,6 @@ std::filesystem::path CaseDirectory::runLog() const {
 }
 std::filesystem::path CaseDirectory::groundTruth() const { return root / "groundtruth.tum"; }
 std::filesystem::path CaseDirectory::meta() const { return root / "meta.json"; }
-std::filesystem::path CaseDirectory::landmarks() const { return root / "landmarks.json"; }
+std::filesystem::path CaseDirectory::landmarks() const { return root / "landmarks.txt"; }
 
 }  // namespace bioloc

@@ -8,6 +8,7 @@
 #include "bioloc/frontend/case_directory.hpp"
 #include "bioloc/frontend/evaluation_json.hpp"
 #include "bioloc/frontend/tum_io.hpp"
+#include "bioloc/frontend/view_cell_events.hpp"
 #include "bioloc/maps/ros_map_io.hpp"
 
 namespace bioloc {
@@ -36,7 +37,11 @@ nlohmann::json costToJson(const LocalizationRunResult& c) {
           {"update_s", c.update_seconds},
           {"ms_per_update", c.updates > 0 ? 1e3 * c.update_seconds / updates : 0.0},
           {"scans_per_s", c.wall_seconds > 0 ? static_cast<double>(c.scans) / c.wall_seconds : 0.0},
-          {"reinitializations", c.reinitializations}};
+          {"reinitializations", c.reinitializations},
+          {"view_cells", c.view_cells},
+          {"landmark_extractions", c.view_cell_stats.extractions},
+          {"landmark_recognitions", c.view_cell_stats.recognitions},
+          {"injections", c.view_cell_stats.injections}};
 }
 
 }  // namespace
@@ -61,6 +66,11 @@ std::vector<MethodRun> runComparison(const fs::path& case_dir, const fs::path& o
       run.config.posecell.network.seed = seed;
       if (!options.global) run.initial_pose = meta.initial_pose;
       if (meta.initial_sigma) run.initial_sigma = *meta.initial_sigma;
+      if (options.landmarks) {
+        run.landmarks = options.landmarks;
+      } else if (options.use_case_landmarks && fs::exists(dir.landmarks())) {
+        run.landmarks = dir.landmarks();
+      }
       if (options.progress) {
         run.progress = [&options, &method, r](const RunProgress& p) {
           options.progress(method, r, options.runs, p);
@@ -78,6 +88,10 @@ std::vector<MethodRun> runComparison(const fs::path& case_dir, const fs::path& o
       // Score the file as written, so `bioloc evaluate` on it reproduces these numbers.
       m.report = evaluate(readTum(m.estimate), truth, meta.kidnaps, options.evaluation);
       writeErrorsCsv(m.errors, m.report.errors);
+      if (run.method == LocalizationMethod::PoseCell && run.landmarks) {
+        writeInjectionsCsv(out_dir / (stem + "-events.csv"), m.cost.injections);
+      }
+      m.cost.injections.clear();
       m.cost.trajectory.clear();
       m.cost.trajectory.shrink_to_fit();
       runs.push_back(std::move(m));

@@ -50,6 +50,36 @@ void forEachPoseCellField(PoseCellSetup& s, Visit&& visit) {
 }
 
 template <typename Visit>
+void forEachViewCellField(ViewCellParams& p, Visit&& visit) {
+  visit("enabled", p.enabled);
+  visit("voxel_size", p.voxel_size);
+  visit("curvature_neighbours", p.curvature_neighbours);
+  visit("corner_curvature_min", p.corner_curvature_min);
+  visit("corner_suppression_radius", p.corner_suppression_radius);
+  visit("max_corners", p.max_corners);
+  visit("min_corners", p.min_corners);
+  visit("candidates", p.candidates);
+  visit("inlier_distance", p.inlier_distance);
+  visit("min_inliers", p.min_inliers);
+  visit("min_inlier_ratio", p.min_inlier_ratio);
+  visit("ransac_iterations", p.ransac_iterations);
+  visit("ransac_confidence", p.ransac_confidence);
+  visit("pair_distance_tolerance", p.pair_distance_tolerance);
+  visit("min_pair_distance", p.min_pair_distance);
+  visit("signature_max_distance", p.signature_max_distance);
+  visit("signature_count_weight", p.signature_count_weight);
+  visit("seed", p.seed);
+  visit("registration_spacing", p.registration_spacing);
+  visit("registration_turn", p.registration_turn);
+  visit("register_during_localization", p.register_during_localization);
+  visit("register_min_confidence", p.register_min_confidence);
+  visit("injection_energy", p.injection_energy);
+  visit("inject_below_confidence", p.inject_below_confidence);
+  visit("inject_below_fit", p.inject_below_fit);
+  visit("max_injections", p.max_injections);
+}
+
+template <typename Visit>
 void forEachMclField(MclParams& p, Visit&& visit) {
   visit("alpha1", p.alpha1);
   visit("alpha2", p.alpha2);
@@ -221,16 +251,22 @@ void applyConfigYaml(const std::filesystem::path& path, LocalizationConfig& conf
       YamlFieldReader reader(file, kv.second);
       forEachPoseCellField(config.posecell, reader);
       reader.rejectUnknownKeys("posecell");
+    } else if (section == "viewcells") {
+      YamlFieldReader reader(file, kv.second);
+      forEachViewCellField(config.posecell.viewcells, reader);
+      reader.rejectUnknownKeys("viewcells");
     } else if (section == "mcl") {
       YamlFieldReader reader(file, kv.second);
       forEachMclField(config.mcl, reader);
       reader.rejectUnknownKeys("mcl");
     } else {
-      throw InputError(file, line, "unknown section '" + section + "' (expected posecell or mcl)");
+      throw InputError(file, line,
+                       "unknown section '" + section + "' (expected posecell, viewcells or mcl)");
     }
   }
   try {
     validate(config.posecell.network);
+    validate(config.posecell.viewcells);
     validateMclParams(config.mcl);
   } catch (const ConfigError& e) {
     throw InputError(file, e.what());
@@ -247,6 +283,8 @@ std::string configToYaml(const LocalizationConfig& config) {
   out << "# bioloc localization parameters (docs/PARAMETERS.md)\n";
   out << "posecell:\n";
   forEachPoseCellField(copy.posecell, writer);
+  out << "viewcells:\n";
+  forEachViewCellField(copy.posecell.viewcells, writer);
   out << "mcl:\n";
   forEachMclField(copy.mcl, writer);
   return out.str();

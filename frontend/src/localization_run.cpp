@@ -2,12 +2,16 @@
 
 #include <chrono>
 #include <memory>
+#include <stdexcept>
+#include <utility>
 
 #include "bioloc/core/error.hpp"
 #include "bioloc/core/localization_driver.hpp"
 #include "bioloc/core/mcl/mcl_localizer.hpp"
 #include "bioloc/core/posecell/pose_cell_localizer.hpp"
 #include "bioloc/frontend/carmen_reader.hpp"
+#include "bioloc/frontend/landmark_mapping.hpp"
+#include "bioloc/frontend/landmarks/corner_extractor.hpp"
 #include "bioloc/maps/likelihood_grid_builder.hpp"
 
 namespace bioloc {
@@ -25,7 +29,7 @@ struct LocalizerSetup {
   LikelihoodGrid observation;  // pose cells in the paper preset only
   Grid2D<std::uint8_t> free_mask;
   std::unique_ptr<Localizer> localizer;
-  const PoseCellLocalizer* posecell = nullptr;
+  PoseCellLocalizer* posecell = nullptr;
   UpdateGate gate;
 };
 
@@ -47,6 +51,18 @@ std::unique_ptr<LocalizerSetup> makeLocalizer(const OccupancyGrid& map,
       observation = &s->observation;
     }
     auto loc = std::make_unique<PoseCellLocalizer>(*observation, s->field, s->free_mask, p.network);
+    if (options.landmarks && p.viewcells.enabled) {
+      const std::vector<StoredViewCell> cells = readLandmarksFile(*options.landmarks);
+      std::shared_ptr<ViewCells> store;
+      try {
+        store = makeViewCellStore(cells, p.viewcells);
+      } catch (const std::invalid_argument& e) {
+        // e.g. more corners per cell than this configuration's max_corners allows
+        throw InputError(options.landmarks->string(), e.what());
+      }
+      loc->attachViewCells(std::make_unique<ViewCellRelocalizer>(
+          std::move(store), std::make_shared<CornerExtractor>(p.viewcells), p.viewcells));
+    }
     s->posecell = loc.get();
     s->localizer = std::move(loc);
     s->gate = p.gate;
@@ -91,7 +107,12 @@ LocalizationRunResult runLocalization(const OccupancyGrid& map, const std::files
     const auto* laser = std::get_if<carmen::LaserMessage>(&*message);
     if (laser == nullptr) continue;
     if (result.trajectory.empty()) first_stamp = laser->scan.stamp;
+    const std::size_t updates_before = driver.updates();
     result.trajectory.push_back(driver.processScan(laser->robot_pose, laser->scan));
+    if (setup->posecell != nullptr && driver.updates() != updates_before) {
+      const auto& injected = setup->posecell->lastInjections();
+      result.injections.insert(result.injections.end(), injected.begin(), injected.end());
+    }
     if (options.progress) {
       const double wall = secondsSince(start);
       if (wall >= next_report) {
@@ -105,7 +126,13 @@ LocalizationRunResult runLocalization(const OccupancyGrid& map, const std::files
   result.updates = driver.updates();
   result.update_seconds = driver.updateSeconds();
   result.wall_seconds = secondsSince(start);
-  if (setup->posecell != nullptr) result.reinitializations = setup->posecell->reinitializations();
+  if (setup->posecell != nullptr) {
+    result.reinitializations = setup->posecell->reinitializations();
+    if (const ViewCellRelocalizer* v = setup->posecell->viewCells()) {
+      result.view_cells = v->cells().size();
+      result.view_cell_stats = v->stats();
+    }
+  }
   if (options.progress) {
     const double span =
         result.trajectory.empty() ? 0.0 : result.trajectory.back().stamp - first_stamp;

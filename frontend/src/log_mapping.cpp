@@ -36,7 +36,7 @@ MappingPoseSource parseMappingPoseSource(const std::string& text) {
   } else if (text == "laser") {
     s.kind = MappingPoseSource::Kind::LaserPose;
   } else {
-    s.kind = MappingPoseSource::Kind::Trajectory;
+    s.kind = MappingPoseSource::Kind::TumFile;
     s.trajectory = text;
     if (!std::filesystem::exists(s.trajectory)) {
       throw ConfigError("--poses must be truepos, laser or an existing TUM file, not '" + text +
@@ -46,10 +46,10 @@ MappingPoseSource parseMappingPoseSource(const std::string& text) {
   return s;
 }
 
-OccupancyGrid mapFromLog(const std::filesystem::path& log, const MappingPoseSource& poses,
-                         const LogOddsMapperParams& params, LogMappingReport* report) {
+std::vector<PosedScan> posedScansFromLog(const std::filesystem::path& log,
+                                         const MappingPoseSource& poses, LogMappingReport* report) {
   Trajectory reference;
-  if (poses.kind == MappingPoseSource::Kind::Trajectory) reference = readTum(poses.trajectory);
+  if (poses.kind == MappingPoseSource::Kind::TumFile) reference = readTum(poses.trajectory);
 
   carmen::LogReader reader(log);
   std::vector<PosedScan> scans;
@@ -67,7 +67,7 @@ OccupancyGrid mapFromLog(const std::filesystem::path& log, const MappingPoseSour
         case MappingPoseSource::Kind::LaserPose:
           add(compose(laser->laser_pose, inverse(laser->scan.sensor_offset)), laser->scan);
           break;
-        case MappingPoseSource::Kind::Trajectory:
+        case MappingPoseSource::Kind::TumFile:
           if (auto p = nearestPose(reference, laser->scan.stamp, poses.tolerance)) {
             add(*p, laser->scan);
           } else {
@@ -101,7 +101,12 @@ OccupancyGrid mapFromLog(const std::filesystem::path& log, const MappingPoseSour
     throw InputError(log.string(), "no scan with a known pose to map from (--poses)");
   }
   if (report != nullptr) *report = r;
-  return buildOccupancyMap(scans, params);
+  return scans;
+}
+
+OccupancyGrid mapFromLog(const std::filesystem::path& log, const MappingPoseSource& poses,
+                         const LogOddsMapperParams& params, LogMappingReport* report) {
+  return buildOccupancyMap(posedScansFromLog(log, poses, report), params);
 }
 
 }  // namespace bioloc

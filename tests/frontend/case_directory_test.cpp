@@ -151,7 +151,7 @@ TEST(CaseDirectory, NamesTheCaseFiles) {
   EXPECT_EQ(dir.runLog(), std::filesystem::path("/data/case1/run.log"));
   EXPECT_EQ(dir.groundTruth(), std::filesystem::path("/data/case1/groundtruth.tum"));
   EXPECT_EQ(dir.meta(), std::filesystem::path("/data/case1/meta.json"));
-  EXPECT_EQ(dir.landmarks(), std::filesystem::path("/data/case1/landmarks.json"));
+  EXPECT_EQ(dir.landmarks(), std::filesystem::path("/data/case1/landmarks.txt"));
 }
 
 }  // namespace

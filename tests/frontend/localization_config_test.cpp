@@ -50,6 +50,39 @@ TEST(LocalizationConfig, PartialFilesChangeOnlyWhatTheyName) {
   EXPECT_NO_THROW(applyConfigYaml(tmp.file("empty.yaml"), c));
 }
 
+TEST(LocalizationConfig, ViewCellSectionIsReadWrittenAndChecked) {
+  test::ScratchDir tmp;
+  LocalizationConfig c;
+  c.posecell.viewcells.injection_energy = 0.375;
+  c.posecell.viewcells.max_corners = 17;
+  c.posecell.viewcells.register_during_localization = true;
+  const LocalizationConfig back = roundTrip(c, tmp);
+  EXPECT_DOUBLE_EQ(back.posecell.viewcells.injection_energy, 0.375);
+  EXPECT_EQ(back.posecell.viewcells.max_corners, 17u);
+  EXPECT_TRUE(back.posecell.viewcells.register_during_localization);
+  EXPECT_EQ(configToYaml(back), configToYaml(c));
+
+  const auto path = tmp.file("v.yaml");
+  test::writeBytes(path, "viewcells:\n  enabled: false\n");
+  LocalizationConfig off;
+  applyConfigYaml(path, off);
+  EXPECT_FALSE(off.posecell.viewcells.enabled);
+  test::writeBytes(path, "viewcells:\n  inlier_distance: 0.1\n  corners: 3\n");
+  test::expectInputError(
+      [&] {
+        LocalizationConfig bad;
+        applyConfigYaml(path, bad);
+      },
+      path, 3);
+  test::writeBytes(path, "viewcells:\n  inlier_distance: -1\n");
+  EXPECT_THROW(
+      {
+        LocalizationConfig bad;
+        applyConfigYaml(path, bad);
+      },
+      InputError);
+}
+
 TEST(LocalizationConfig, PresetsDiffer) {
   const LocalizationConfig paper = localizationPreset("paper");
   EXPECT_FALSE(paper.posecell.network.refinement);

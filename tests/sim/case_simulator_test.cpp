@@ -249,6 +249,26 @@ TEST(CaseSimulator, SameSeedGivesByteIdenticalFiles) {
   EXPECT_NE(test::readBytes(a.path() / "map.pgm"), test::readBytes(other.path() / "map.pgm"));
 }
 
+TEST(CaseSimulator, RunSeedKeepsTheWorldButChangesTheRoute) {
+  test::TempDir a("_run_a");
+  test::TempDir b("_run_b");
+  const SimConfig c = shortConfig(Scenario::Tracking, 20.0);
+  SimConfig second = c;
+  second.run_seed = 7;
+  simulateCase(c, a.path());
+  simulateCase(second, b.path());
+  // The same building...
+  EXPECT_EQ(test::readBytes(a.path() / "map.pgm"), test::readBytes(b.path() / "map.pgm"));
+  // ...walked on another route, with other noise.
+  const Trajectory ta = readTum(a.path() / "groundtruth.tum");
+  const Trajectory tb = readTum(b.path() / "groundtruth.tum");
+  ASSERT_FALSE(ta.empty());
+  ASSERT_FALSE(tb.empty());
+  EXPECT_GT(distance(ta.back().pose, tb.back().pose), 0.5);
+  EXPECT_EQ(readCaseMeta(b.path() / "meta.json").extra.at("run_seed"), 7);
+  EXPECT_FALSE(readCaseMeta(a.path() / "meta.json").extra.contains("run_seed"));
+}
+
 TEST(CaseSimulator, GlobalScenarioHasNoInitialPoseOrKidnaps) {
   test::TempDir dir;
   simulateCase(shortConfig(Scenario::Global, 5.0), dir.path());

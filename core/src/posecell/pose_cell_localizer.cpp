@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <utility>
 
 #include "bioloc/core/error.hpp"
 #include "bioloc/core/posecell/activity_init.hpp"
@@ -68,10 +69,12 @@ void PoseCellLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
   ++updates_;
   const posecell::ObservationOutcome outcome = network_.step(motion, &scan);
   timings_ = network_.timings();
+  fit_ = 0.0;
   if (network_.empty()) {
     reinitialize(outcome.activity_died ? "the scan matched nowhere (all activity died)"
                                        : "all activity decayed");
     refreshEstimate();
+    consultViewCells(scan);
     return;
   }
   const posecell::PacketEstimate& packet = network_.lastPacket();
@@ -87,15 +90,43 @@ void PoseCellLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
     refinement_ = refiner_.refine(raw_.pose, scan, p.max_beams, p.refinement_iterations,
                                   p.refinement_gate_xy, p.refinement_gate_theta);
     if (refinement_.accepted) output_.pose = refinement_.pose;
+    fit_ = refinement_.accepted ? refinement_.final_score : refinement_.start_score;
     timings_.refinement_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     timings_.total_ms += timings_.refinement_ms;
   }
+  consultViewCells(scan);
+}
+
+void PoseCellLocalizer::consultViewCells(const LaserScan& scan) {
+  if (!view_cells_) return;
+  const auto start = std::chrono::steady_clock::now();
+  const PoseCellParams& p = network_.params();
+  if (!p.refinement) {
+    // Zero iterations: only the fit at the centroid is wanted.
+    fit_ = refiner_.refine(output_.pose, scan, p.max_beams, 0, 0.0, 0.0).start_score;
+  }
+  for (const ViewCellInjection& injection : view_cells_->observe(scan, output_, fit_, updates_)) {
+    network_.inject(injection.pose, injection.energy);
+  }
+  dead_ = dead_ && network_.empty();
+  timings_.view_cells_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  timings_.total_ms += timings_.view_cells_ms;
 }
 
 PoseEstimate PoseCellLocalizer::estimate() const { return output_; }
 
 PoseEstimate PoseCellLocalizer::rawEstimate() const { return raw_; }
+
+void PoseCellLocalizer::attachViewCells(std::unique_ptr<ViewCellRelocalizer> view_cells) {
+  view_cells_ = std::move(view_cells);
+}
+
+const std::vector<ViewCellInjection>& PoseCellLocalizer::lastInjections() const {
+  static const std::vector<ViewCellInjection> kNone;
+  return view_cells_ ? view_cells_->lastInjections() : kNone;
+}
 
 void PoseCellLocalizer::inject(const Pose2D& pose, double energy) {
   network_.inject(pose, energy);

@@ -54,8 +54,9 @@ std::string describe(const SimConfig& c) {
   std::ostringstream s;
   // No scenario here: it lives in meta.json, so that a tracking and a global case of one seed
   // share a byte-identical log.
-  s << "bioloc simulate: world " << c.world << ", seed " << c.seed << ", duration " << c.duration
-    << " s\n"
+  s << "bioloc simulate: world " << c.world << ", seed " << c.seed;
+  if (c.run_seed) s << ", run seed " << *c.run_seed;
+  s << ", duration " << c.duration << " s\n"
     << "LiDAR " << c.lidar.beams << " beams over " << c.lidar.fov * 180.0 / std::numbers::pi
     << " deg at " << c.lidar.rate << " Hz, range_max " << c.lidar.range_max << " m, noise "
     << c.lidar.range_noise << " m, dropout " << c.lidar.dropout << "\n"
@@ -100,6 +101,7 @@ CaseMeta makeMeta(const SimConfig& c, const TruePath& path) {
         {"alphas",
          {c.odom_noise.alpha1, c.odom_noise.alpha2, c.odom_noise.alpha3, c.odom_noise.alpha4}}}},
   };
+  if (c.run_seed) meta.extra["run_seed"] = *c.run_seed;
   if (!path.teleports().empty()) meta.extra["kidnap_poses"] = kidnap_poses;
   return meta;
 }
@@ -141,9 +143,10 @@ SimSummary simulateCase(const SimConfig& c, const fs::path& directory,
 
   const World world = makeWorld(c.world, c.seed);
   const OccupancyGrid map = rasterizeWorld(world, {c.map_resolution});
-  SimRandom trajectory_rng = SimRandom::forStream(c.seed, kTrajectoryStream);
-  SimRandom lidar_rng = SimRandom::forStream(c.seed, kLidarStream);
-  SimRandom odometry_rng = SimRandom::forStream(c.seed, kOdometryStream);
+  const std::uint64_t run_seed = c.run_seed.value_or(c.seed);
+  SimRandom trajectory_rng = SimRandom::forStream(run_seed, kTrajectoryStream);
+  SimRandom lidar_rng = SimRandom::forStream(run_seed, kLidarStream);
+  SimRandom odometry_rng = SimRandom::forStream(run_seed, kOdometryStream);
 
   SimSummary summary;
   const TrajectoryParams trajectory{c.duration, c.motion, c.planner, kidnapSchedule(c)};

@@ -50,7 +50,8 @@ struct CaseDirectory {
   [[nodiscard]] std::filesystem::path groundTruth() const;
   /// @brief root/meta.json: the CaseMeta.
   [[nodiscard]] std::filesystem::path meta() const;
-  /// @brief root/landmarks.json: the view-cell landmarks stored beside the map.
+  /// @brief root/landmarks.txt: the view-cell landmarks stored beside the map
+  /// (docs/LANDMARKS.md).
   [[nodiscard]] std::filesystem::path landmarks() const;
 };
 

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,10 @@ struct ComparisonOptions {
   LocalizationConfig config;     ///< parameters of both methods
   EvaluationParams evaluation;
   bool global = false;  ///< ignore the case's initial pose
+  /// Pose cells: use the case's landmarks.txt when it has one (the local view cells).
+  bool use_case_landmarks = true;
+  /// Pose cells: this landmarks file instead of the case's.
+  std::optional<std::filesystem::path> landmarks;
   /// Called during each run: method, run index (0-based), runs, progress.
   std::function<void(const std::string&, int, int, const RunProgress&)> progress;
 };
@@ -34,7 +39,8 @@ struct MethodRun {
   LocalizationRunResult cost;  ///< trajectory moved out; counts and timings kept
 };
 
-/// @brief Run the study; writes <method>-run<r>.tum and -errors.csv per run into out_dir.
+/// @brief Run the study; writes <method>-run<r>.tum and -errors.csv per run into out_dir,
+/// and -events.csv (view-cell injections) for pose-cell runs with landmarks.
 std::vector<MethodRun> runComparison(const std::filesystem::path& case_dir,
                                      const std::filesystem::path& out_dir,
                                      const ComparisonOptions& options);

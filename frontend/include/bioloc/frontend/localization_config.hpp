@@ -6,6 +6,7 @@
 #include "bioloc/core/localization_driver.hpp"
 #include "bioloc/core/mcl/mcl_params.hpp"
 #include "bioloc/core/posecell/pose_cell_params.hpp"
+#include "bioloc/core/viewcells/view_cell_params.hpp"
 #include "bioloc/maps/likelihood_grid_builder.hpp"
 
 namespace bioloc {
@@ -25,6 +26,8 @@ struct PoseCellSetup {
   PoseCellObservation observation = PoseCellObservation::LikelihoodField;
   /// Update gating; zero means every scan updates the network.
   UpdateGate gate{0.0, 0.0};
+  /// The local view cells (used when a run has landmarks).
+  ViewCellParams viewcells;
 };
 
 /// @brief Parameters of both localizers; one YAML file holds any subset of them.
@@ -38,9 +41,9 @@ struct LocalizationConfig {
 /// Throws ConfigError for an unknown name.
 LocalizationConfig localizationPreset(const std::string& name);
 
-/// @brief Override fields of `config` from a YAML file with top-level maps `posecell:` and
-/// `mcl:` whose keys are the parameter names (docs/PARAMETERS.md). Unknown keys, wrong
-/// types and out-of-range values are InputErrors naming the file and line.
+/// @brief Override fields of `config` from a YAML file with top-level maps `posecell:`,
+/// `viewcells:` and `mcl:` whose keys are the parameter names (docs/PARAMETERS.md). Unknown keys,
+/// wrong types and out-of-range values are InputErrors naming the file and line.
 void applyConfigYaml(const std::filesystem::path& path, LocalizationConfig& config);
 
 /// @brief The whole configuration as YAML (what `--dump-config` prints); applyConfigYaml

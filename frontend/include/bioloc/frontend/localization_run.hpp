@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bioloc/core/trajectory.hpp"
+#include "bioloc/core/viewcells/view_cell_relocalizer.hpp"
 #include "bioloc/frontend/localization_config.hpp"
 #include "bioloc/maps/occupancy_grid.hpp"
 
@@ -33,6 +34,9 @@ struct LocalizationRunOptions {
   LocalizationConfig config;
   std::optional<Pose2D> initial_pose;             ///< none: global localization
   std::array<double, 2> initial_sigma{0.3, 0.2};  ///< m, rad (with initial_pose)
+  /// Pose cells: a landmarks file (docs/LANDMARKS.md) for the local view cells; none: the
+  /// run has no view cells (pure pose-cell network).
+  std::optional<std::filesystem::path> landmarks;
   /// Called about every progress_interval wall seconds, and once at the end.
   std::function<void(const RunProgress&)> progress;
   double progress_interval = 1.0;
@@ -44,10 +48,13 @@ struct LocalizationRunResult {
   std::size_t scans = 0;
   std::size_t updates = 0;
   std::size_t odometry_messages = 0;
-  double wall_seconds = 0.0;          ///< whole run including reading the log
-  double update_seconds = 0.0;        ///< inside Localizer::update only
-  double setup_seconds = 0.0;         ///< building likelihood grids and initializing
-  std::size_t reinitializations = 0;  ///< pose cells: times all activity died
+  double wall_seconds = 0.0;                  ///< whole run including reading the log
+  double update_seconds = 0.0;                ///< inside Localizer::update only
+  double setup_seconds = 0.0;                 ///< building likelihood grids and initializing
+  std::size_t reinitializations = 0;          ///< pose cells: times all activity died
+  std::size_t view_cells = 0;                 ///< pose cells: view cells loaded (and registered)
+  ViewCellStats view_cell_stats;              ///< pose cells: what the view cells did
+  std::vector<ViewCellInjection> injections;  ///< pose cells: every injection, in order
 };
 
 /// @brief Localize along a CARMEN log on a map. Each laser message's robot pose field is

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "bioloc/core/posecell/pose_cell_network.hpp"
 #include "bioloc/core/posecell/pose_cell_params.hpp"
 #include "bioloc/core/posecell/scan_refiner.hpp"
+#include "bioloc/core/viewcells/view_cell_relocalizer.hpp"
 
 namespace bioloc {
 
@@ -58,6 +60,17 @@ class PoseCellLocalizer final : public Localizer {
   /// view cells). Takes effect from the next update().
   void inject(const Pose2D& pose, double energy);
 
+  /// @brief Attaches the local view cells: after each update they may inject competing
+  /// hypotheses (eq. 8), which take effect from the next update.
+  void attachViewCells(std::unique_ptr<ViewCellRelocalizer> view_cells);
+  /// @brief The attached view cells, or null.
+  [[nodiscard]] const ViewCellRelocalizer* viewCells() const { return view_cells_.get(); }
+  /// @brief What the view cells injected after the last update.
+  [[nodiscard]] const std::vector<ViewCellInjection>& lastInjections() const;
+  /// @brief Mean likelihood-field value of the last scan's endpoints at the output pose
+  /// (0..1); computed when refinement or view cells are on, else 0.
+  [[nodiscard]] double lastFit() const { return fit_; }
+
   /// @brief How many times the activity died (and, with reinitialize_when_dead, was spread
   /// over the free space again).
   [[nodiscard]] std::size_t reinitializations() const { return reinitializations_; }
@@ -79,6 +92,7 @@ class PoseCellLocalizer final : public Localizer {
  private:
   void reinitialize(const char* reason);
   void refreshEstimate();
+  void consultViewCells(const LaserScan& scan);
 
   PoseCellNetwork network_;
   posecell::ScanRefiner refiner_;
@@ -93,6 +107,8 @@ class PoseCellLocalizer final : public Localizer {
   PoseEstimate output_;
   posecell::RefinementResult refinement_;
   PoseCellStageTimings timings_;
+  double fit_ = 0.0;
+  std::unique_ptr<ViewCellRelocalizer> view_cells_;
 };
 
 }  // namespace bioloc

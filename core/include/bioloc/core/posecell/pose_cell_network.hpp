@@ -28,6 +28,7 @@ struct PoseCellStageTimings {
   double pruning_ms = 0.0;
   double estimate_ms = 0.0;
   double refinement_ms = 0.0;  ///< filled by PoseCellLocalizer
+  double view_cells_ms = 0.0;  ///< filled by PoseCellLocalizer: landmark extraction, matching
   double total_ms = 0.0;
 };
 

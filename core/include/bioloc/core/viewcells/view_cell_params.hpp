@@ -32,8 +32,26 @@ struct ViewCellParams {
   std::size_t min_inliers = 4;
   /// @brief ... and at least this share of the smaller landmark's corners as inliers.
   double min_inlier_ratio = 0.5;
-  /// @brief RANSAC hypotheses per candidate.
+  /// @brief RANSAC draws per candidate, at most: each draw is one query corner pair, tried
+  /// against every stored pair of the same length (see pair_distance_tolerance).
   std::size_t ransac_iterations = 200;
+  /// @brief RANSAC stops early once it would have found a match this probable to be there
+  /// (the adaptive bound from the best inlier share so far; the weakest acceptable match
+  /// bounds the draws when nothing matches).
+  double ransac_confidence = 0.999;
+  /// @brief A query and a stored corner pair form a hypothesis only when their lengths agree
+  /// within this, metres.
+  double pair_distance_tolerance = 0.1;
+  /// @brief Corner pairs shorter than this form no hypothesis (their direction, and so the
+  /// rotation they give, is too noisy), metres.
+  double min_pair_distance = 0.3;
+  /// @brief The signature histograms pair distances over [0, this); longer pairs fall into
+  /// the last bin, metres.
+  double signature_max_distance = 16.0;
+  /// @brief Weight of the relative corner-count difference in the signature distance (the
+  /// histogram part lies in [0, 1]). The count separates layouts well, but a revisit seen
+  /// from elsewhere may show a different number of corners, hence a weight below 1.
+  double signature_count_weight = 0.5;
   /// @brief Seed of the RANSAC sampler (deterministic runs).
   std::uint64_t seed = 1;
 
@@ -54,8 +72,14 @@ struct ViewCellParams {
   /// @brief s_v: energy injected per match, as a share of the network's total activity
   /// (which normalization keeps at 1), scaled by the match score in [0, 1].
   double injection_energy = 0.2;
-  /// @brief Inject only while the localizer's confidence is below this (1 = always).
+  /// @brief Inject while the packet's share of the activity is below this (1 = always)...
   double inject_below_confidence = 0.6;
+  /// @brief ... or while the scan fits the map poorly at the estimate: mean likelihood-field
+  /// value of the beam endpoints (0..1) below this. A kidnapped robot's packet keeps its
+  /// share of the activity, but its scan stops fitting. Measured: tracking fits 0.94-0.95 on
+  /// the simulated maze and at least 0.77 for 95 % of the Freiburg 079 scans; a kidnapped
+  /// packet's fit is 0.2-0.7.
+  double inject_below_fit = 0.75;
   /// @brief At most this many competing hypotheses injected per scan.
   std::size_t max_injections = 3;
 };

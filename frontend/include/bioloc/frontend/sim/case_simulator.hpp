@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,10 @@ namespace bioloc::sim {
 struct SimConfig {
   std::string world = "maze";  ///< a name from worldNames()
   Scenario scenario = Scenario::Tracking;
-  std::uint64_t seed = 1;        ///< varies the world's layout and the whole run
+  std::uint64_t seed = 1;  ///< varies the world's layout and the whole run
+  /// When set, varies the route and the noise instead of `seed`, in the world of `seed`:
+  /// a second run through the same building (e.g. the mapping pass of the view cells).
+  std::optional<std::uint64_t> run_seed;
   double duration = 200.0;       ///< s, (0, 3600]
   double map_resolution = 0.05;  ///< m per cell of the written map
   LidarParams lidar;
