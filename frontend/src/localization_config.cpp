@@ -57,6 +57,11 @@ void forEachViewCellField(ViewCellParams& p, Visit&& visit) {
   visit("corner_curvature_min", p.corner_curvature_min);
   visit("corner_suppression_radius", p.corner_suppression_radius);
   visit("max_corners", p.max_corners);
+  visit("break_distance", p.break_distance);
+  visit("break_range_fraction", p.break_range_fraction);
+  visit("refine_at_arm_intersection", p.refine_at_arm_intersection);
+  visit("refine_max_arm_residual", p.refine_max_arm_residual);
+  visit("occluding_edges", p.occluding_edges);
   visit("min_corners", p.min_corners);
   visit("candidates", p.candidates);
   visit("inlier_distance", p.inlier_distance);

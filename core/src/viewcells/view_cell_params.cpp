@@ -33,6 +33,12 @@ void validate(const ViewCellParams& p) {
           "corner_curvature_min must lie in [0, 0.5]");
   require(finite(p.corner_suppression_radius) && p.corner_suppression_radius >= 0.0,
           "corner_suppression_radius must be finite and >= 0");
+  require(finite(p.break_distance) && p.break_distance >= 0.0,
+          "break_distance must be finite and >= 0");
+  require(finite(p.break_range_fraction) && p.break_range_fraction >= 0.0,
+          "break_range_fraction must be finite and >= 0");
+  require(finite(p.refine_max_arm_residual) && p.refine_max_arm_residual >= 0.0,
+          "refine_max_arm_residual must be finite and >= 0");
   // Two corners fit any rigid transform exactly; a third is the first real evidence.
   require(p.min_corners >= 3, "min_corners must be >= 3");
   require(p.max_corners >= p.min_corners, "max_corners must be >= min_corners");

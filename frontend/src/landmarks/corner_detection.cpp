@@ -167,6 +167,11 @@ bool stronger(const Candidate& a, const Candidate& b) {
 
 }  // namespace
 
+CornerExtractorOptions cornerOptionsFrom(const ViewCellParams& params) {
+  return {params.break_distance, params.break_range_fraction, params.refine_at_arm_intersection,
+          params.refine_max_arm_residual, params.occluding_edges};
+}
+
 void validateCornerExtraction(const ViewCellParams& params, const CornerExtractorOptions& options) {
   const auto fail = [](const std::string& what) { throw ConfigError("view cells: " + what); };
   if (!(finiteAtLeast(params.voxel_size, 0.0) && params.voxel_size > 0.0)) {

@@ -73,6 +73,9 @@ bool coversFullCircle(const LaserScan& scan) {
   return sweep >= 2.0 * std::numbers::pi - 0.5 * std::abs(scan.angle_increment);
 }
 
+CornerExtractor::CornerExtractor(const ViewCellParams& params)
+    : CornerExtractor(params, cornerOptionsFrom(params)) {}
+
 CornerExtractor::CornerExtractor(const ViewCellParams& params,
                                  const CornerExtractorOptions& options)
     : params_(params), options_(options) {

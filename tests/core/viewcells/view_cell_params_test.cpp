@@ -25,6 +25,9 @@ TEST(ViewCellParams, ValidationRejectsEachBadField) {
   const std::vector<BadCase> cases = {
       {"voxel_size", [](ViewCellParams& p) { p.voxel_size = 0.0; }},
       {"voxel_size", [&](ViewCellParams& p) { p.voxel_size = nan; }},
+      {"break_distance", [](ViewCellParams& p) { p.break_distance = -0.1; }},
+      {"break_range_fraction", [&](ViewCellParams& p) { p.break_range_fraction = nan; }},
+      {"refine_max_arm_residual", [](ViewCellParams& p) { p.refine_max_arm_residual = -1.0; }},
       {"curvature_neighbours", [](ViewCellParams& p) { p.curvature_neighbours = 0; }},
       {"corner_curvature_min", [](ViewCellParams& p) { p.corner_curvature_min = -0.1; }},
       {"corner_curvature_min", [](ViewCellParams& p) { p.corner_curvature_min = 0.6; }},

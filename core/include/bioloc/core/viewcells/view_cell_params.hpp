@@ -20,6 +20,18 @@ struct ViewCellParams {
   double corner_suppression_radius = 0.3;
   /// @brief At most this many corners per landmark (the strongest are kept).
   std::size_t max_corners = 40;
+  /// @brief Consecutive scan points farther apart than break_distance +
+  /// break_range_fraction * (the nearer one's range) lie on different surfaces, metres.
+  double break_distance = 0.3;
+  /// @brief See break_distance (dimensionless).
+  double break_range_fraction = 0.05;
+  /// @brief Move each corner to the intersection of the lines fitted to its two arms.
+  bool refine_at_arm_intersection = true;
+  /// @brief ... when both arms are this straight (RMS residual), metres; also how straight
+  /// the surface behind an occluding edge must be.
+  double refine_max_arm_residual = 0.02;
+  /// @brief Keep occluding edges (the nearer end at a range jump) as landmark points too.
+  bool occluding_edges = true;
 
   // --- Matching (core: signature short list, then RANSAC on corner pairs) ---
   /// @brief Landmarks with fewer corners are neither registered nor matched.

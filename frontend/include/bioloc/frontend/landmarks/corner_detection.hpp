@@ -8,8 +8,9 @@
 
 namespace bioloc {
 
-/// @brief Extraction settings that ViewCellParams does not hold (yet): where a scan breaks
-/// into separate surfaces, and whether corners are refined between samples.
+/// @brief Where a scan breaks into separate surfaces, whether corners are refined between
+/// samples, and whether occluding edges count. The CLI takes them from ViewCellParams
+/// (cornerOptionsFrom); tests set them directly.
 struct CornerExtractorOptions {
   /// @brief Two points consecutive along the scan lie on different surfaces when they are
   /// farther apart than break_distance + break_range_fraction * (the nearer one's range),
@@ -30,6 +31,9 @@ struct CornerExtractorOptions {
   /// the wall's end, fixed in the world (the farther side is a shadow and moves).
   bool occluding_edges = true;
 };
+
+/// @brief The extraction options held by a ViewCellParams (its YAML fields of the same names).
+[[nodiscard]] CornerExtractorOptions cornerOptionsFrom(const ViewCellParams& params);
 
 /// @brief One detected corner.
 struct Corner {

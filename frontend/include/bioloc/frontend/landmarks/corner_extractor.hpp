@@ -39,11 +39,13 @@ bool coversFullCircle(const LaserScan& scan);
 /// safe to call from several threads at once.
 class CornerExtractor final : public LandmarkExtractor {
  public:
-  /// @brief Takes the extraction fields of params (voxel_size, curvature_neighbours,
-  /// corner_curvature_min, corner_suppression_radius, max_corners) and the options.
+  /// @brief Takes every extraction field of params (voxel_size, curvature_neighbours,
+  /// corner_curvature_min, corner_suppression_radius, max_corners and the
+  /// cornerOptionsFrom fields).
   /// @throws ConfigError when one is out of range (validateCornerExtraction).
-  explicit CornerExtractor(const ViewCellParams& params,
-                           const CornerExtractorOptions& options = {});
+  explicit CornerExtractor(const ViewCellParams& params);
+  /// @brief As above, with the options given instead of taken from params.
+  CornerExtractor(const ViewCellParams& params, const CornerExtractorOptions& options);
 
   /// @brief The corners of one scan; none for an empty or all-invalid scan.
   [[nodiscard]] Landmark extract(const LaserScan& scan) const override;
