@@ -19,6 +19,12 @@ double ScanRefiner::sample(double x, double y, double& gx, double& gy) const {
   // Values sit at cell centres: continuous index u has centres at integers.
   const double u = (x - g.origin_x) / g.resolution - 0.5;
   const double v = (y - g.origin_y) / g.resolution - 0.5;
+  if (!(std::abs(u) < 1e9 && std::abs(v) < 1e9)) {
+    // Far off the map (an absurd range): outside, flat; also keeps the int casts defined.
+    gx = 0.0;
+    gy = 0.0;
+    return field_.outside_value;
+  }
   const double fu = std::floor(u);
   const double fv = std::floor(v);
   const int i = static_cast<int>(fu);
