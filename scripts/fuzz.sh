@@ -4,6 +4,7 @@
 # corpus in tests/fuzz/corpus/<target>, so the repository's corpus is never modified.
 #
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]      (default: every tests/fuzz/*.cpp)
+#        BIOLOC_FUZZ_RUNS=N scripts/fuzz.sh ...     (deterministic: seed 1, N inputs each)
 # Crashing inputs are kept in build-fuzz/artifacts/<target>/; the new corpus entries are
 # discarded. Exits non-zero if a target fails to build or any run finds a crash, a leak,
 # undefined behaviour, a timeout (10 s per input) or runs out of memory (2 GB).
@@ -40,6 +41,12 @@ trap 'rm -rf "$work"' EXIT
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:symbolize=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
+# BIOLOC_FUZZ_RUNS=N: a fixed seed and N inputs per target (SECONDS stays a cap), so a run
+# is the same on every machine for a given commit: what CI uses. Unset: SECONDS of fresh
+# random exploration, for finding new bugs.
+bound=()
+if [ -n "${BIOLOC_FUZZ_RUNS:-}" ]; then bound=(-runs="$BIOLOC_FUZZ_RUNS" -seed=1); fi
+
 status=0
 summary=()
 for target in "${targets[@]}"; do
@@ -55,7 +62,7 @@ for target in "${targets[@]}"; do
   if [ -d "$seeds" ]; then cp -r "$seeds/." "$corpus/"; fi
   echo "== $target: ${seconds} s from $(find "$corpus" -type f | wc -l) seeds"
   log="$work/$target.log"
-  if "$binary" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if "$binary" "$corpus" -max_total_time="$seconds" "${bound[@]}" -timeout=10 -rss_limit_mb=2048 \
       -max_len=8192 -print_final_stats=1 -artifact_prefix="$artifacts/" > "$log" 2>&1; then
     result=ok
   else

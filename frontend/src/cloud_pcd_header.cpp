@@ -72,6 +72,14 @@ class PcdChecker {
     for (;;) {
       const auto line = nextLine();
       if (!line) fail(line_, "the header ends without a DATA line (not a PCD file?)");
+      // The header is ASCII text by the format's definition; PCL's own header parser
+      // misreads binary bytes there (a fuzzer found a crash inside pcl::PCDReader::read).
+      for (const char c : *line) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte != '\t' && (byte < 0x20 || byte > 0x7e)) {
+          fail(line_, "the header holds a non-text byte (not a PCD file?)");
+        }
+      }
       const std::string_view text = trimFields(*line);
       if (text.empty() || text.front() == '#') continue;
       splitFields(text, t);

@@ -182,6 +182,11 @@ class YamlFieldReader {
 
   void rejectUnknownKeys(const char* section_name) const {
     for (const auto& kv : section_) {
+      if (!kv.first.IsScalar()) {
+        throw InputError(
+            file_, static_cast<std::size_t>(kv.first.Mark().line + 1),
+            std::string("a parameter name must be plain text, in section ") + section_name);
+      }
       const std::string key = kv.first.as<std::string>();
       if (!seen_.count(key)) {
         throw InputError(file_, static_cast<std::size_t>(kv.first.Mark().line + 1),
@@ -248,8 +253,9 @@ void applyConfigYaml(const std::filesystem::path& path, LocalizationConfig& conf
   if (root.IsNull()) return;  // an empty file changes nothing
   if (!root.IsMap()) throw InputError(file, 1, "expected a map with sections posecell: and mcl:");
   for (const auto& kv : root) {
-    const std::string section = kv.first.as<std::string>();
     const std::size_t line = static_cast<std::size_t>(kv.first.Mark().line + 1);
+    if (!kv.first.IsScalar()) throw InputError(file, line, "a section name must be plain text");
+    const std::string section = kv.first.as<std::string>();
     if (!kv.second.IsMap() && !kv.second.IsNull()) {
       throw InputError(file, line, "section " + section + " must be a map of parameters");
     }

@@ -53,6 +53,20 @@ TEST(CliViewCells, RealFreiburgKidnapsAreRecoveredWithinTenSeconds) {
   expectRecoveredWithin(localizeAndEvaluate(tmp, "fr079-kidnap"), 10.0);
 }
 
+TEST(CliViewCells, InjectionsAreTheSameForOneAndTwoThreads) {
+  TempDir tmp;
+  for (const char* threads : {"1", "2"}) {
+    const CommandResult r = runBioloc(
+        "localize --case " + dataPath("sim-maze-kidnap") + " --method posecell --quiet --threads " +
+        threads + " --output " + tmp.file(std::string("est") + threads + ".tum") + " --events " +
+        tmp.file(std::string("events") + threads + ".csv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  EXPECT_EQ(fileBytes(tmp.file("est1.tum")), fileBytes(tmp.file("est2.tum")));
+  EXPECT_EQ(fileBytes(tmp.file("events1.csv")), fileBytes(tmp.file("events2.csv")));
+  EXPECT_GT(lines(fileBytes(tmp.file("events1.csv"))), 1u);
+}
+
 TEST(CliViewCells, WithoutLandmarksNothingIsInjected) {
   TempDir tmp;
   localizeAndEvaluate(tmp, "sim-maze-kidnap", "--no-landmarks");

@@ -128,6 +128,11 @@ TEST(CloudIo, BadPcdFilesNameTheFile) {
       {"long_ascii.pcd", header3 + "DATA ascii\n1 2 3\n4 5 6\n7 8 9\n1 1 1\n", 14},
       {"text_in_ascii.pcd", header3 + "DATA ascii\n1 2 3\n4 five 6\n7 8 9\n", 12},
       {"two_values.pcd", header3 + "DATA ascii\n1 2 3\n4 5\n7 8 9\n", 12},
+      // Binary bytes in a header comment: PCL's parser crashed on this (found by fuzzing).
+      {"binary_comment.pcd",
+       std::string("# .PCD v0.7 \xa4u?\xfb\xcb\x05\n") + header3 + "DATA binary\n" +
+           floatBytes({1, 2, 3, 4, 5, 6, 7, 8, 9}),
+       1},
   };
   for (const Bad& b : bad) {
     test::writeBytes(dir.file(b.name), b.bytes);

@@ -130,6 +130,22 @@ TEST(LocalizationConfig, BadFilesNameTheFileAndLine) {
         applyConfigYaml(path, c);
       },
       path, 2);
+  // A complex key ("? ...") is not a parameter name: an error at its line, not a crash
+  // (found by fuzzing).
+  test::writeBytes(path, "posecell:\n  cell_size_xy: 0.1\n? [a, b]\n: 3\n");
+  test::expectInputError(
+      [&] {
+        LocalizationConfig c;
+        applyConfigYaml(path, c);
+      },
+      path, 3);
+  test::writeBytes(path, "posecell:\n  ? {a: 1}\n  : 2\n");
+  test::expectInputError(
+      [&] {
+        LocalizationConfig c;
+        applyConfigYaml(path, c);
+      },
+      path, 2);
   test::writeBytes(path, "mcl: [1, 2\n");
   EXPECT_THROW(
       {
