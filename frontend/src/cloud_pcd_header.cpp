@@ -33,6 +33,7 @@ class PcdChecker {
                     " bytes, the header promises " +
                     std::to_string(layout_.points * layout_.point_bytes) + " (truncated file?)");
       }
+      decodeBinaryXyz();
     } else {
       checkCompressed();
     }
@@ -184,6 +185,41 @@ class PcdChecker {
     if (rows != layout_.points) {
       fail(line_, "holds " + std::to_string(rows) + " points, the header promises " +
                       std::to_string(layout_.points) + " (truncated file?)");
+    }
+  }
+
+  // Points are packed records of point_bytes, fields in FIELDS order (PCD v0.7).
+  void decodeBinaryXyz() {
+    std::size_t offset[3] = {0, 0, 0};
+    int size[3] = {0, 0, 0};
+    const char* axes[3] = {"x", "y", "z"};
+    for (int a = 0; a < 3; ++a) {
+      std::size_t at = 0;
+      for (std::size_t i = 0; i < layout_.fields.size(); ++i) {
+        if (layout_.fields[i] == axes[a]) {
+          if (layout_.types[i] != 'F')
+            fail(0, std::string("field '") + axes[a] + "' is not a float");
+          offset[a] = at;
+          size[a] = layout_.sizes[i];
+          break;
+        }
+        at += static_cast<std::size_t>(layout_.sizes[i] * layout_.counts[i]);
+      }
+    }
+    layout_.binary_xyz.resize(3 * layout_.points);
+    for (std::size_t p = 0; p < layout_.points; ++p) {
+      const char* record = bytes_.data() + pos_ + p * layout_.point_bytes;
+      for (int a = 0; a < 3; ++a) {
+        float value = 0.0F;
+        if (size[a] == 4) {
+          std::memcpy(&value, record + offset[a], sizeof value);
+        } else {
+          double wide = 0.0;
+          std::memcpy(&wide, record + offset[a], sizeof wide);
+          value = static_cast<float>(wide);
+        }
+        layout_.binary_xyz[3 * p + static_cast<std::size_t>(a)] = value;
+      }
     }
   }
 

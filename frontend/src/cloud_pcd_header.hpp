@@ -19,12 +19,15 @@ struct PcdLayout {
   std::size_t points = 0;           ///< WIDTH * HEIGHT (and POINTS, when given)
   std::string data;                 ///< DATA: "ascii", "binary" or "binary_compressed"
   std::size_t point_bytes = 0;      ///< sum of SIZE * COUNT
+  /// DATA binary only: x, y, z of every point (3 floats each), decoded here rather than by
+  /// PCL, whose binary reader crashes on some files that are valid up to here.
+  std::vector<float> binary_xyz;
 };
 
 /// @brief Reads a PCD file's header and checks that its body holds what the header promises:
 /// for ascii, `points` lines of `sum(COUNT)` numbers each; for binary, at least
 /// points * point_bytes bytes; for binary_compressed, a size header consistent with both.
-/// Requires fields x, y and z.
+/// Requires fields x, y and z (for DATA binary: as float fields, which it decodes).
 /// @throws InputError "file:line: what" (line 0 for problems not tied to a text line).
 PcdLayout checkPcdFile(const std::filesystem::path& path);
 

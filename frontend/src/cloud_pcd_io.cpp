@@ -18,6 +18,17 @@ Cloud3D readPcd(const std::filesystem::path& path) {
   // PCL's reader crashes on some malformed files: it only sees files that pass this check.
   const detail::PcdLayout layout = detail::checkPcdFile(path);
   if (layout.points == 0) return {};
+  if (layout.data == "binary") {
+    // Decoded by the check itself: PCL's binary reader segfaults on some files whose
+    // header and size are valid (found by fuzzing).
+    Cloud3D cloud;
+    cloud.reserve(layout.points);
+    for (std::size_t i = 0; i < layout.points; ++i) {
+      cloud.emplace_back(layout.binary_xyz[3 * i], layout.binary_xyz[3 * i + 1],
+                         layout.binary_xyz[3 * i + 2]);
+    }
+    return cloud;
+  }
   pcl::PCDReader reader;
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin;

@@ -82,6 +82,39 @@ TEST(CloudIo, BinaryPcdWrittenByHandReads) {
   expectSameCloud(readPcd(dir.file("b.pcd")), {{0.25f, -0.5f, 4.0f}, {10.0f, 20.0f, 30.0f}});
 }
 
+TEST(CloudIo, BinaryPcdIsDecodedByFieldOffsetsAndSizes) {
+  // Doubles for x y z after a 4-byte field: offsets and sizes come from the header, not
+  // from PCL (whose binary reader crashed on a fuzzed file).
+  test::ScratchDir dir;
+  std::string body;
+  const auto put = [&body](const auto v) {
+    body.append(reinterpret_cast<const char*>(&v), sizeof v);
+  };
+  for (int i = 0; i < 3; ++i) {
+    put(static_cast<float>(100 + i));  // intensity
+    put(0.5 + i);
+    put(-1.25 * i);
+    put(1e3 + i);
+  }
+  test::writeBytes(dir.file("wide.pcd"),
+                   "VERSION 0.7\nFIELDS intensity x y z\nSIZE 4 8 8 8\nTYPE F F F F\n"
+                   "COUNT 1 1 1 1\nWIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA binary\n" +
+                       body);
+  const Cloud3D cloud = readPcd(dir.file("wide.pcd"));
+  ASSERT_EQ(cloud.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_FLOAT_EQ(cloud[static_cast<std::size_t>(i)].x(), 0.5f + static_cast<float>(i));
+    EXPECT_FLOAT_EQ(cloud[static_cast<std::size_t>(i)].y(), -1.25f * static_cast<float>(i));
+    EXPECT_FLOAT_EQ(cloud[static_cast<std::size_t>(i)].z(), 1e3f + static_cast<float>(i));
+  }
+  // Integer coordinates are not decoded: a clear error, not a guess.
+  test::writeBytes(dir.file("int.pcd"),
+                   "FIELDS x y z\nSIZE 4 4 4\nTYPE I I I\nCOUNT 1 1 1\nWIDTH 1\n"
+                   "DATA binary\n" +
+                       std::string(12, '\0'));
+  test::expectInputError([&] { readPcd(dir.file("int.pcd")); }, dir.file("int.pcd"), 0);
+}
+
 TEST(CloudIo, PcdWithoutPointsIsAnEmptyCloud) {
   test::ScratchDir dir;
   test::writeBytes(dir.file("none.pcd"),
