@@ -48,7 +48,18 @@ run_tsan() {
   echo "== TSan: ${tsan_suites[*]}"
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/robustness/tsan.supp"
   cmake --preset tsan > /dev/null
-  cmake --build --preset tsan -j"$jobs" --target "${tsan_suites[@]}"
+  cmake --build --preset tsan -j"$jobs" --target "${tsan_suites[@]}" tsan_canary
+  # The canary races on purpose in a parallelFor and a parallelReduce body: TSan must say
+  # so, or the suppressions and loop annotations would be hiding bioloc's own races.
+  for mode in for reduce; do
+    if build-tsan/tests/tsan_canary "$mode" > build-tsan/canary-"$mode".log 2>&1 ||
+      ! grep -q "data race" build-tsan/canary-"$mode".log ||
+      ! grep -q "tsan_canary.cpp" build-tsan/canary-"$mode".log; then
+      echo "sanitize.sh: TSan missed the deliberate race of tsan_canary $mode" >&2
+      exit 1
+    fi
+    echo "-- tsan_canary $mode: race reported, as it must be"
+  done
   for suite in "${tsan_suites[@]}"; do
     binary="build-tsan/tests/$suite"
     [ -x "$binary" ] || continue  # a suite without sources is not built

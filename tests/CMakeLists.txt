@@ -32,6 +32,14 @@ if(TARGET test_apps)
   add_dependencies(test_apps bioloc)
 endif()
 
+# A deliberate race for the TSan job to catch (scripts/sanitize.sh); never in other builds.
+option(BIOLOC_BUILD_TSAN_CANARY "Build tests/tsan_canary (a deliberate data race)" OFF)
+if(BIOLOC_BUILD_TSAN_CANARY)
+  add_executable(tsan_canary tsan_canary/tsan_canary.cpp)
+  target_link_libraries(tsan_canary PRIVATE bioloc_core)
+  bioloc_set_warnings(tsan_canary)
+endif()
+
 # libFuzzer targets (clang only): see tests/fuzz/CMakeLists.txt and docs/ROBUSTNESS.md.
 option(BIOLOC_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 if(BIOLOC_BUILD_FUZZERS)

@@ -1,12 +1,10 @@
 #include "bioloc/maps/octomap_lidar_simulator.hpp"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <cmath>
 #include <optional>
 
 #include "bioloc/core/error.hpp"
+#include "bioloc/core/parallel_loops.hpp"
 #include "octomap_tree_dispatch.hpp"
 
 namespace bioloc {
@@ -80,8 +78,8 @@ std::vector<Eigen::Vector3f> simulate(const Tree& tree, const Eigen::Isometry3d&
                                 static_cast<float>(t.z()));
 
   std::vector<float> ranges(static_cast<std::size_t>(columns) * rings, -1.0f);  // < 0: none
-  tbb::parallel_for(tbb::blocked_range<int>(0, columns), [&](const tbb::blocked_range<int>& r) {
-    for (int k = r.begin(); k != r.end(); ++k) {
+  parallelFor(static_cast<std::size_t>(columns), 1, [&](std::size_t begin, std::size_t end) {
+    for (int k = static_cast<int>(begin); k != static_cast<int>(end); ++k) {
       const double azimuth = k * m.azimuth_step;
       for (int ring = 0; ring < rings; ++ring) {
         const double elevation = m.elevation_min + ring * elevation_step;

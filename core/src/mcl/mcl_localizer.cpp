@@ -7,12 +7,10 @@
 #include <stdexcept>
 #include <utility>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include "bioloc/core/error.hpp"
 #include "bioloc/core/mcl/kld_sampling.hpp"
 #include "bioloc/core/mcl/systematic_resampler.hpp"
+#include "bioloc/core/parallel_loops.hpp"
 
 namespace bioloc {
 
@@ -30,12 +28,9 @@ constexpr double kGoldenFraction = 0.6180339887498949;
 
 template <typename Body>
 void forEachParticle(std::size_t n, const Body& body) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                        body(i);
-                      }
-                    });
+  parallelFor(n, kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i != end; ++i) body(i);
+  });
 }
 
 // log((1 - a)·e^x + a·e^y) without leaving the log domain.

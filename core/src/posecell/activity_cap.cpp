@@ -3,9 +3,6 @@
 #include <bit>
 #include <cstdint>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
-
 #include "bioloc/core/posecell/parallel_bricks.hpp"
 
 namespace bioloc::posecell {
@@ -23,12 +20,8 @@ std::size_t countAtLeast(const BrickField& field, float threshold) {
     return n;
   };
   if (field.size() <= kSerialBricks) return count_range(0, field.size());
-  return tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, field.size(), 4), std::size_t{0},
-      [&](const tbb::blocked_range<std::size_t>& r, std::size_t n) {
-        return n + count_range(r.begin(), r.end());
-      },
-      [](std::size_t a, std::size_t b) { return a + b; });  // identity 0, join +
+  return parallelReduce(field.size(), 4, std::size_t{0}, count_range,
+                        [](std::size_t a, std::size_t b) { return a + b; });
 }
 
 }  // namespace

@@ -3,9 +3,6 @@
 #include <algorithm>
 #include <numeric>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
 #include "bioloc/core/posecell/parallel_bricks.hpp"
 
 namespace bioloc::posecell {
@@ -121,13 +118,9 @@ std::size_t BrickField::activeCellCount() const {
     return n;
   };
   if (ids_.size() <= kSerialBricks) return count(0, ids_.size());
-  return tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, ids_.size()), std::size_t{0},
-      [&](const tbb::blocked_range<std::size_t>& r, std::size_t n) {
-        return n + count(r.begin(), r.end());
-      },
-      // Integer counts: any join order gives the same total.
-      [](std::size_t a, std::size_t b) { return a + b; });
+  // Integer counts: any join order gives the same total.
+  return parallelReduce(ids_.size(), 1, std::size_t{0}, count,
+                        [](std::size_t a, std::size_t b) { return a + b; });
 }
 
 double BrickField::sum() const {
@@ -176,13 +169,9 @@ float BrickField::maxValue() const {
     return m;
   };
   if (ids_.size() <= kSerialBricks) return largest(0, ids_.size());
-  return tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, ids_.size()), 0.0f,
-      [&](const tbb::blocked_range<std::size_t>& r, float m) {
-        return std::max(m, largest(r.begin(), r.end()));
-      },
-      // max is exact and associative, so the split does not change the result.
-      [](float a, float b) { return std::max(a, b); });
+  // max is exact and associative, so the split does not change the result.
+  return parallelReduce(ids_.size(), 1, 0.0f, largest,
+                        [](float a, float b) { return std::max(a, b); });
 }
 
 }  // namespace bioloc::posecell

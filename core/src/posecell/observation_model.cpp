@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include "bioloc/core/posecell/parallel_bricks.hpp"
 
 namespace bioloc::posecell {

@@ -2,8 +2,7 @@
 
 #include <cstddef>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include "bioloc/core/parallel_loops.hpp"
 
 namespace bioloc::posecell {
 
@@ -21,8 +20,7 @@ void forBricks(std::size_t n, Body&& body, std::size_t serial_below = kSerialBri
     return;
   }
   const std::size_t grain = serial_below > 1 ? 4 : 1;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
-                    [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+  parallelFor(n, grain, body);
 }
 
 }  // namespace bioloc::posecell
