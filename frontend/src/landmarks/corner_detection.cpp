@@ -167,12 +167,7 @@ bool stronger(const Candidate& a, const Candidate& b) {
 
 }  // namespace
 
-CornerExtractorOptions cornerOptionsFrom(const ViewCellParams& params) {
-  return {params.break_distance, params.break_range_fraction, params.refine_at_arm_intersection,
-          params.refine_max_arm_residual, params.occluding_edges};
-}
-
-void validateCornerExtraction(const ViewCellParams& params, const CornerExtractorOptions& options) {
+void validateCornerExtraction(const ViewCellParams& params) {
   const auto fail = [](const std::string& what) { throw ConfigError("view cells: " + what); };
   if (!(finiteAtLeast(params.voxel_size, 0.0) && params.voxel_size > 0.0)) {
     fail("voxel_size must be a positive number of metres");
@@ -185,22 +180,21 @@ void validateCornerExtraction(const ViewCellParams& params, const CornerExtracto
     fail("corner_suppression_radius must be a non-negative number of metres");
   }
   if (params.max_corners < 1) fail("max_corners must be at least 1");
-  if (!finiteAtLeast(options.break_distance, 0.0)) {
+  if (!finiteAtLeast(params.break_distance, 0.0)) {
     fail("break_distance must be a non-negative number of metres");
   }
-  if (!finiteAtLeast(options.break_range_fraction, 0.0)) {
+  if (!finiteAtLeast(params.break_range_fraction, 0.0)) {
     fail("break_range_fraction must be a non-negative number");
   }
-  if (!finiteAtLeast(options.refine_max_arm_residual, 0.0)) {
+  if (!finiteAtLeast(params.refine_max_arm_residual, 0.0)) {
     fail("refine_max_arm_residual must be a non-negative number of metres");
   }
 }
 
 std::vector<Corner> detectCornersAlongScan(const std::vector<Eigen::Vector2f>& ordered_points,
                                            const Eigen::Vector2f& sensor_origin, bool closed,
-                                           const ViewCellParams& params,
-                                           const CornerExtractorOptions& options) {
-  validateCornerExtraction(params, options);
+                                           const ViewCellParams& params) {
+  validateCornerExtraction(params);
   const std::vector<Eigen::Vector2f>& p = ordered_points;
   const std::size_t n = p.size();
   const std::size_t k = params.curvature_neighbours;
@@ -211,7 +205,7 @@ std::vector<Corner> detectCornersAlongScan(const std::vector<Eigen::Vector2f>& o
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t next = (i + 1) % n;
     const double range = std::min((p[i] - sensor_origin).norm(), (p[next] - sensor_origin).norm());
-    const double limit = options.break_distance + options.break_range_fraction * range;
+    const double limit = params.break_distance + params.break_range_fraction * range;
     cut[i] = (p[next] - p[i]).norm() > limit ? 1 : 0;
   }
   if (!closed) cut[n - 1] = 1;
@@ -243,8 +237,8 @@ std::vector<Corner> detectCornersAlongScan(const std::vector<Eigen::Vector2f>& o
   }
 
   // Occluding edges: the nearer point at a cut, with a straight run of k samples behind it.
-  if (options.occluding_edges) {
-    const double max_variance = options.refine_max_arm_residual * options.refine_max_arm_residual;
+  if (params.occluding_edges) {
+    const double max_variance = params.refine_max_arm_residual * params.refine_max_arm_residual;
     for (std::size_t i = 0; i < n; ++i) {
       if (cut[i] == 0 || (!closed && i == n - 1)) continue;
       const std::size_t next = (i + 1) % n;
@@ -287,10 +281,10 @@ std::vector<Corner> detectCornersAlongScan(const std::vector<Eigen::Vector2f>& o
   corners.reserve(kept.size());
   for (const Candidate& c : kept) {
     Eigen::Vector2f position = p[c.vertex];
-    if (options.refine_at_arm_intersection) {
+    if (params.refine_at_arm_intersection) {
       position =
           refineAtArmIntersection(p, c.vertex, armLength(cut, c.vertex, -1, sk),
-                                  armLength(cut, c.vertex, 1, sk), options.refine_max_arm_residual);
+                                  armLength(cut, c.vertex, 1, sk), params.refine_max_arm_residual);
     }
     corners.push_back({position, static_cast<float>(c.curvature), c.vertex});
   }

@@ -73,13 +73,8 @@ bool coversFullCircle(const LaserScan& scan) {
   return sweep >= 2.0 * std::numbers::pi - 0.5 * std::abs(scan.angle_increment);
 }
 
-CornerExtractor::CornerExtractor(const ViewCellParams& params)
-    : CornerExtractor(params, cornerOptionsFrom(params)) {}
-
-CornerExtractor::CornerExtractor(const ViewCellParams& params,
-                                 const CornerExtractorOptions& options)
-    : params_(params), options_(options) {
-  validateCornerExtraction(params_, options_);
+CornerExtractor::CornerExtractor(const ViewCellParams& params) : params_(params) {
+  validateCornerExtraction(params_);
 }
 
 Landmark CornerExtractor::extract(const LaserScan& scan) const {
@@ -103,7 +98,7 @@ std::vector<Corner> CornerExtractor::cornersOf(const std::vector<Eigen::Vector2f
   if (cloud.size() < 2 * params_.curvature_neighbours + 1) return {};
   const Cloud3D samples = voxelDownsample(cloud, params_.voxel_size);
   return detectCornersAlongScan(orderAlongScan(samples, sensor_origin), sensor_origin, full_circle,
-                                params_, options_);
+                                params_);
 }
 
 }  // namespace bioloc

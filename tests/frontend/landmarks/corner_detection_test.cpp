@@ -37,10 +37,9 @@ const Eigen::Vector2f kOrigin(0.0f, 0.0f);
 
 TEST(CornerDetection, RightAngleGivesOneCornerAtTheVertexWithCurvatureOneFifth) {
   const Points l = samplePolyline({{3, -1}, {3, 1}, {1, 1}}, 0.05f);
-  const ViewCellParams params;
   for (const bool refine : {false, true}) {
-    const auto corners =
-        detectCornersAlongScan(l, kOrigin, false, params, {.refine_at_arm_intersection = refine});
+    const auto corners = detectCornersAlongScan(
+        l, kOrigin, false, ViewCellParams{.refine_at_arm_intersection = refine});
     ASSERT_EQ(corners.size(), 1u);
     EXPECT_LT((corners[0].position - Eigen::Vector2f(3, 1)).norm(), 1e-5f);
     EXPECT_NEAR(corners[0].curvature, 0.2, 0.01);  // equal arms: λ ratio 1/24 : 1/6
@@ -57,10 +56,9 @@ TEST(CornerDetection, RefinementRecoversAVertexBetweenSamples) {
   Points l;
   for (int i = 27; i >= 0; --i) l.emplace_back(3.0f, 0.965f - 0.07f * static_cast<float>(i));
   for (int i = 0; i < 28; ++i) l.emplace_back(2.965f - 0.07f * static_cast<float>(i), 1.0f);
-  ViewCellParams params;
-  const auto raw =
-      detectCornersAlongScan(l, kOrigin, false, params, {.refine_at_arm_intersection = false});
-  const auto refined = detectCornersAlongScan(l, kOrigin, false, params);
+  const auto raw = detectCornersAlongScan(l, kOrigin, false,
+                                          ViewCellParams{.refine_at_arm_intersection = false});
+  const auto refined = detectCornersAlongScan(l, kOrigin, false, ViewCellParams{});
   ASSERT_EQ(raw.size(), 1u);
   ASSERT_EQ(refined.size(), 1u);
   EXPECT_GT((raw[0].position - Eigen::Vector2f(3, 1)).norm(), 0.02f);
@@ -73,16 +71,16 @@ TEST(CornerDetection, RangeJumpCutsTheSequenceSoNoWindowSpansIt) {
   Points scan = samplePolyline({{-1, 1}, {2, 1}}, 0.05f);
   const Points far = samplePolyline({{2.1f, 1.15f}, {2.1f, 3}}, 0.05f);
   scan.insert(scan.end(), far.begin(), far.end());
-  const CornerExtractorOptions uncut{.break_distance = 0.3, .break_range_fraction = 0.05};
-  EXPECT_FALSE(detectCornersAlongScan(scan, kOrigin, false, ViewCellParams{}, uncut).empty());
-  const CornerExtractorOptions cut{
+  const ViewCellParams uncut{.break_distance = 0.3, .break_range_fraction = 0.05};
+  EXPECT_FALSE(detectCornersAlongScan(scan, kOrigin, false, uncut).empty());
+  const ViewCellParams cut{
       .break_distance = 0.1, .break_range_fraction = 0.0, .occluding_edges = false};
-  EXPECT_TRUE(detectCornersAlongScan(scan, kOrigin, false, ViewCellParams{}, cut).empty());
+  EXPECT_TRUE(detectCornersAlongScan(scan, kOrigin, false, cut).empty());
   // With occluding edges, the near wall's end (2, 1) is the one landmark: it is where that
   // wall stops, wherever it is seen from. The far side of the jump is only a shadow.
-  CornerExtractorOptions edges = cut;
+  ViewCellParams edges = cut;
   edges.occluding_edges = true;
-  const auto found = detectCornersAlongScan(scan, kOrigin, false, ViewCellParams{}, edges);
+  const auto found = detectCornersAlongScan(scan, kOrigin, false, edges);
   ASSERT_EQ(found.size(), 1u);
   EXPECT_LT((found[0].position - Eigen::Vector2f(2, 1)).norm(), 1e-5f);
 }
@@ -96,8 +94,8 @@ TEST(CornerDetection, OccludingEdgesIgnoreAWallSeenAtAGrazingAngle) {
     wall.emplace_back(1.0f / std::tan(a) * 1.0f, 1.0f);
   }
   std::reverse(wall.begin(), wall.end());
-  const CornerExtractorOptions edges{.break_distance = 0.1, .break_range_fraction = 0.0};
-  EXPECT_TRUE(detectCornersAlongScan(wall, kOrigin, false, ViewCellParams{}, edges).empty());
+  const ViewCellParams edges{.break_distance = 0.1, .break_range_fraction = 0.0};
+  EXPECT_TRUE(detectCornersAlongScan(wall, kOrigin, false, edges).empty());
 }
 
 TEST(CornerDetection, PointsNearTheEndsOfAnOpenSequenceAreNotCorners) {
@@ -161,18 +159,18 @@ TEST(CornerDetection, RejectsParametersOutOfRange) {
   const Points none;
   const auto rejects = [&](auto&& edit) {
     ViewCellParams params;
-    CornerExtractorOptions options;
-    edit(params, options);
-    EXPECT_THROW(detectCornersAlongScan(none, kOrigin, false, params, options), ConfigError);
+    edit(params);
+    EXPECT_THROW(detectCornersAlongScan(none, kOrigin, false, params), ConfigError);
   };
-  rejects([](ViewCellParams& p, CornerExtractorOptions&) { p.voxel_size = 0; });
-  rejects([](ViewCellParams& p, CornerExtractorOptions&) { p.voxel_size = NAN; });
-  rejects([](ViewCellParams& p, CornerExtractorOptions&) { p.curvature_neighbours = 0; });
-  rejects([](ViewCellParams& p, CornerExtractorOptions&) { p.corner_curvature_min = 0.6; });
-  rejects([](ViewCellParams& p, CornerExtractorOptions&) { p.corner_suppression_radius = -1; });
-  rejects([](ViewCellParams& p, CornerExtractorOptions&) { p.max_corners = 0; });
-  rejects([](ViewCellParams&, CornerExtractorOptions& o) { o.break_distance = INFINITY; });
-  rejects([](ViewCellParams&, CornerExtractorOptions& o) { o.break_range_fraction = -0.1; });
+  rejects([](ViewCellParams& p) { p.voxel_size = 0; });
+  rejects([](ViewCellParams& p) { p.voxel_size = NAN; });
+  rejects([](ViewCellParams& p) { p.curvature_neighbours = 0; });
+  rejects([](ViewCellParams& p) { p.corner_curvature_min = 0.6; });
+  rejects([](ViewCellParams& p) { p.corner_suppression_radius = -1; });
+  rejects([](ViewCellParams& p) { p.max_corners = 0; });
+  rejects([](ViewCellParams& p) { p.break_distance = INFINITY; });
+  rejects([](ViewCellParams& p) { p.break_range_fraction = -0.1; });
+  rejects([](ViewCellParams& p) { p.refine_max_arm_residual = -0.01; });
 }
 
 }  // namespace

@@ -117,15 +117,13 @@ sim::LidarParams lidar(int beams, const Pose2D& offset = {}) {
 // The extracted corners of a scan from robot_pose, in the world frame.
 std::vector<Eigen::Vector2f> worldCorners(const sim::World& world, const sim::LidarParams& lidar,
                                           const Pose2D& robot_pose, std::uint64_t seed,
-                                          const ViewCellParams& params = {},
                                           bool occluding_edges = false) {
   sim::SimRandom rng(seed);
   const LaserScan scan = sim::simulateScan(world, lidar, robot_pose, 0.0, rng);
   // Curvature corners only: occluding edges sit up to a beam spacing from the true wall end
   // (OccludingEdgesMarkWallEnds checks them).
   const Landmark landmark =
-      CornerExtractor(params, CornerExtractorOptions{.occluding_edges = occluding_edges})
-          .extract(scan);
+      CornerExtractor(ViewCellParams{.occluding_edges = occluding_edges}).extract(scan);
   std::vector<Eigen::Vector2f> out;
   for (const Eigen::Vector2f& c : landmark.corners) {
     const Pose2D w = compose(robot_pose, {c.x(), c.y(), 0.0});
@@ -265,7 +263,7 @@ TEST(CornerExtractorSim, OccludingEdgesMarkWallEnds) {
   for (const Pose2D& pose :
        {Pose2D{2.0, 2.0, 0.3}, Pose2D{6.5, 1.5, -2.0}, Pose2D{4.0, 2.0, 1.0}}) {
     const auto corners = worldCorners(room.world, lidar(360), pose, 7);
-    const auto with_edges = worldCorners(room.world, lidar(360), pose, 7, {}, true);
+    const auto with_edges = worldCorners(room.world, lidar(360), pose, 7, true);
     std::vector<Eigen::Vector2f> all;
     for (const TrueCorner& c : room.corners) {
       all.emplace_back(static_cast<float>(c.at.x), static_cast<float>(c.at.y));

@@ -22,15 +22,23 @@ struct ViewCellParams {
   std::size_t max_corners = 40;
   /// @brief Consecutive scan points farther apart than break_distance +
   /// break_range_fraction * (the nearer one's range) lie on different surfaces, metres.
+  /// Range-relative, because the spacing of beams grows with range.
   double break_distance = 0.3;
   /// @brief See break_distance (dimensionless).
   double break_range_fraction = 0.05;
-  /// @brief Move each corner to the intersection of the lines fitted to its two arms.
+  /// @brief Move each corner to the intersection of the lines fitted to its two arms (the
+  /// neighbours before and after it), which takes it off the voxel and beam lattice and so
+  /// makes it repeatable between poses.
   bool refine_at_arm_intersection = true;
-  /// @brief ... when both arms are this straight (RMS residual), metres; also how straight
-  /// the surface behind an occluding edge must be.
+  /// @brief ... but only when both arms are this straight (RMS distance of each arm's
+  /// samples from its fitted line), metres: a cluttered arm's line points anywhere. Also how
+  /// straight the surface behind an occluding edge must be.
   double refine_max_arm_residual = 0.02;
-  /// @brief Keep occluding edges (the nearer end at a range jump) as landmark points too.
+  /// @brief Keep occluding edges (the nearer end point at a range jump, whose surface runs
+  /// straight for curvature_neighbours samples behind it) as landmark points too. In a
+  /// building of thin walls most corners seen from a corridor are wall ends, which show as
+  /// such jumps; the nearer side is the wall's end, fixed in the world (the farther side is a
+  /// shadow and moves).
   bool occluding_edges = true;
 
   // --- Matching (core: signature short list, then RANSAC on corner pairs) ---

@@ -40,12 +40,11 @@ bool coversFullCircle(const LaserScan& scan);
 class CornerExtractor final : public LandmarkExtractor {
  public:
   /// @brief Takes every extraction field of params (voxel_size, curvature_neighbours,
-  /// corner_curvature_min, corner_suppression_radius, max_corners and the
-  /// cornerOptionsFrom fields).
+  /// corner_curvature_min, corner_suppression_radius, max_corners, break_distance,
+  /// break_range_fraction, refine_at_arm_intersection, refine_max_arm_residual,
+  /// occluding_edges).
   /// @throws ConfigError when one is out of range (validateCornerExtraction).
   explicit CornerExtractor(const ViewCellParams& params);
-  /// @brief As above, with the options given instead of taken from params.
-  CornerExtractor(const ViewCellParams& params, const CornerExtractorOptions& options);
 
   /// @brief The corners of one scan; none for an empty or all-invalid scan.
   [[nodiscard]] Landmark extract(const LaserScan& scan) const override;
@@ -59,7 +58,6 @@ class CornerExtractor final : public LandmarkExtractor {
 
  private:
   ViewCellParams params_;
-  CornerExtractorOptions options_;
 };
 
 }  // namespace bioloc
