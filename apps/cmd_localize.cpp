@@ -90,12 +90,7 @@ int runLocalize(const LocalizeOptions& o) {
   const OccupancyGrid map = loadMap(map_path, o.map_options);
   LocalizationRunResult r = runLocalization(map, log_path, run);
   if (!o.quiet) std::fputc('\n', stderr);
-  if (const std::size_t moved = sortByStamp(r.trajectory); moved > 0) {
-    std::fprintf(stderr,
-                 "bioloc: warning: the log's clock goes backwards; %zu poses written in stamp "
-                 "order instead of log order\n",
-                 moved);
-  }
+  sortByStampWarning(r.trajectory);
   writeTum(o.output, r.trajectory);
 
   const double ms_per_update =

@@ -84,12 +84,7 @@ std::vector<MethodRun> runComparison(const fs::path& case_dir, const fs::path& o
       const std::string stem = method + "-run" + std::to_string(r + 1);
       m.estimate = out_dir / (stem + ".tum");
       m.errors = out_dir / (stem + "-errors.csv");
-      if (const std::size_t moved = sortByStamp(m.cost.trajectory); moved > 0) {
-        std::fprintf(stderr,
-                     "bioloc: warning: %s run %d: the log's clock goes backwards; %zu poses "
-                     "written in stamp order\n",
-                     method.c_str(), r + 1, moved);
-      }
+      sortByStampWarning(m.cost.trajectory, method + " run " + std::to_string(r + 1));
       writeTum(m.estimate, m.cost.trajectory);
       // Score the file as written, so `bioloc evaluate` on it reproduces these numbers.
       m.report = evaluate(readTum(m.estimate), truth, meta.kidnaps, options.evaluation);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -111,6 +112,18 @@ std::size_t sortByStamp(Trajectory& trajectory) {
                      [](const StampedPose& a, const StampedPose& b) { return a.stamp < b.stamp; });
   }
   return out_of_order;
+}
+
+std::size_t sortByStampWarning(Trajectory& trajectory, std::string_view run) {
+  const std::size_t moved = sortByStamp(trajectory);
+  if (moved > 0) {
+    const std::string prefix = run.empty() ? std::string() : std::string(run) + ": ";
+    std::fprintf(stderr,
+                 "bioloc: warning: %sthe log's clock goes backwards; %zu poses written in stamp "
+                 "order instead of log order\n",
+                 prefix.c_str(), moved);
+  }
+  return moved;
 }
 
 void writeTum(const std::filesystem::path& path, const Trajectory& trajectory) {

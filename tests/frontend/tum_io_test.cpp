@@ -169,5 +169,28 @@ TEST(TumIo, WriteRejectsWhatReadWouldReject) {
   EXPECT_THROW(writeTum(dir.file("no_dir") / "x.tum", {}), std::runtime_error);
 }
 
+TEST(TumIo, SortByStampWarningNamesTheRunAndCountsTheMovedPoses) {
+  // Stamps 0, 1, 2, then the clock jumps back to 0.5: 2 poses are out of order.
+  Trajectory backwards{
+      {0, {0, 0, 0}}, {1, {1, 0, 0}}, {2, {2, 0, 0}}, {0.5, {3, 0, 0}}, {1.5, {4, 0, 0}}};
+  Trajectory in_study = backwards;
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(sortByStampWarning(backwards), 2u);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+            "bioloc: warning: the log's clock goes backwards; 2 poses written in stamp order "
+            "instead of log order\n");
+  for (std::size_t k = 1; k < backwards.size(); ++k) {
+    EXPECT_LE(backwards[k - 1].stamp, backwards[k].stamp) << k;
+  }
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(sortByStampWarning(in_study, "mcl run 2"), 2u);
+  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+            "bioloc: warning: mcl run 2: the log's clock goes backwards; 2 poses written in "
+            "stamp order instead of log order\n");
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(sortByStampWarning(in_study, "mcl run 2"), 0u);  // sorted now: no warning
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+}
+
 }  // namespace
 }  // namespace bioloc

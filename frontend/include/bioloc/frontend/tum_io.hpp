@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <string_view>
 
 #include "bioloc/core/trajectory.hpp"
 
@@ -23,8 +24,15 @@ Trajectory readTum(const std::filesystem::path& path);
 /// For runs on a log whose clock goes backwards: each pose keeps its own stamp, none is
 /// dropped, and the file stays valid TUM (readTum, evo and the TUM tools match poses by
 /// stamp, so the order in the file carries no information). The caller should warn with
-/// the count. Throws std::invalid_argument for a non-finite stamp.
+/// the count (sortByStampWarning does both). Throws std::invalid_argument for a non-finite
+/// stamp.
 std::size_t sortByStamp(Trajectory& trajectory);
+
+/// @brief sortByStamp for a run's trajectory about to be written, warning on stderr when
+/// poses moved: "bioloc: warning: [RUN: ]the log's clock goes backwards; N poses written
+/// in stamp order instead of log order". `run` names the run among several (a comparison
+/// study's "posecell run 2"); empty for a single run. Returns sortByStamp's count.
+std::size_t sortByStampWarning(Trajectory& trajectory, std::string_view run = {});
 
 /// @brief Writes a TUM trajectory atomically (temp file + rename): stamp, x and y with 6
 /// decimals, z = 0, and the quaternion (0, 0, sin(yaw/2), cos(yaw/2)) with 9 decimals.
