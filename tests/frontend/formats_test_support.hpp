@@ -1,7 +1,7 @@
 #pragma once
 
-// Shared by the CARMEN / TUM / case-directory tests: a scratch directory, file helpers,
-// and field-by-field message comparison.
+// Shared by the CARMEN / TUM / case-directory tests: the scratch directory and file helpers
+// (support/scratch_files.hpp), reading a whole log, and field-by-field message comparison.
 
 #include <gtest/gtest.h>
 
@@ -9,54 +9,15 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "bioloc/core/error.hpp"
 #include "bioloc/frontend/carmen_messages.hpp"
 #include "bioloc/frontend/carmen_reader.hpp"
+#include "support/scratch_files.hpp"
 
 namespace bioloc::test {
-
-/// @brief A fresh directory under the system temp dir, removed with everything in it.
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::random_device seed;
-    const auto base = std::filesystem::temp_directory_path();
-    for (;;) {
-      path_ = base / ("bioloc-formats-" + std::to_string(seed()));
-      if (std::filesystem::create_directory(path_)) break;
-    }
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-
-  [[nodiscard]] std::filesystem::path file(const std::string& name) const { return path_ / name; }
-  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
-/// @brief Writes bytes to a file as they are (no newline translation).
-inline void writeBytes(const std::filesystem::path& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  ASSERT_TRUE(out.good()) << path;
-}
-
-/// @brief The bytes of a file.
-inline std::string readBytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 /// @brief Every message of a log.
 inline std::vector<carmen::Message> readAll(const std::filesystem::path& path) {

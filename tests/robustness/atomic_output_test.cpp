@@ -9,7 +9,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -21,11 +20,6 @@
 
 namespace bioloc::robustness {
 namespace {
-
-std::string contents(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 Trajectory straightLine(std::size_t n) {
   Trajectory t(n);
@@ -40,11 +34,11 @@ TEST(AtomicOutput, FailedTrajectoryWriteKeepsThePreviousFile) {
   ScratchDir dir;
   const auto path = dir.file("est.tum");
   writeTum(path, straightLine(10));
-  const std::string before = contents(path);
+  const std::string before = readBytes(path);
   Trajectory bad = straightLine(100);
   bad[60].pose.x = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(writeTum(path, bad), std::invalid_argument);
-  EXPECT_EQ(contents(path), before);
+  EXPECT_EQ(readBytes(path), before);
   EXPECT_FALSE(std::filesystem::exists(dir.file("est.tum.tmp")));
 }
 
@@ -91,10 +85,10 @@ TEST(AtomicOutput, FailedCaseMetaWriteKeepsThePreviousFile) {
   CaseMeta meta;
   meta.kidnaps = {1.0, 2.0};
   writeCaseMeta(path, meta);
-  const std::string before = contents(path);
+  const std::string before = readBytes(path);
   meta.kidnaps = {2.0, 1.0};  // unsorted: rejected
   EXPECT_THROW(writeCaseMeta(path, meta), std::invalid_argument);
-  EXPECT_EQ(contents(path), before);
+  EXPECT_EQ(readBytes(path), before);
   EXPECT_FALSE(std::filesystem::exists(dir.file("meta.json.tmp")));
 }
 

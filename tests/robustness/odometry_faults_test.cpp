@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -224,10 +223,9 @@ TEST_P(OdometryFaults, OverflowingOdometryInALogIsAnInputError) {
   std::vector<LogScan> scans = driveScans(6);
   scans[3].odom = {1e308, 1e308, 0.0};
   scans[4].odom = {-1e308, -1e308, 3.0};
-  {
-    std::ofstream log(dir.file("run.log"));
-    for (const LogScan& s : scans) log << robotLaser1Line(s.odom, s.scan);
-  }
+  std::string log;
+  for (const LogScan& s : scans) log += robotLaser1Line(s.odom, s.scan);
+  writeBytes(dir.file("run.log"), log);
   try {
     runLocalization(asymmetricRoom().map, dir.file("run.log"), runOptions(GetParam()));
     ADD_FAILURE() << "no InputError";

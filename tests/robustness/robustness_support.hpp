@@ -1,6 +1,7 @@
 #pragma once
 
-// Shared by the fault-injection tests: a small asymmetric room, scans ray-cast in it, both
+// Shared by the fault-injection tests: the scratch directory and file helpers
+// (support/scratch_files.hpp), a small asymmetric room, scans ray-cast in it, both
 // localizers built on it, synthetic CARMEN logs, and checks on what a localizer outputs.
 
 #include <gtest/gtest.h>
@@ -10,7 +11,6 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -27,34 +27,15 @@
 #include "bioloc/maps/likelihood_grid_builder.hpp"
 #include "bioloc/maps/occupancy_grid.hpp"
 #include "bioloc/maps/ray_caster.hpp"
+#include "support/scratch_files.hpp"
 
 namespace bioloc::robustness {
 
 inline constexpr double kPi = std::numbers::pi;
 
-/// @brief A fresh directory under the system temp dir, removed with everything in it.
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::random_device seed;
-    const auto base = std::filesystem::temp_directory_path();
-    for (;;) {
-      path_ = base / ("bioloc-robustness-" + std::to_string(seed()));
-      if (std::filesystem::create_directory(path_)) break;
-    }
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-
-  [[nodiscard]] std::filesystem::path file(const std::string& name) const { return path_ / name; }
-
- private:
-  std::filesystem::path path_;
-};
+using test::readBytes;
+using test::ScratchDir;
+using test::writeBytes;
 
 /// @brief An axis-aligned block of wall, world metres.
 struct Box {
