@@ -57,6 +57,24 @@ def save(fig, out_dir, name):
     print("wrote", path)
 
 
+def draw(ax, pts, label, style="-o"):
+    """One log-log line through (x, y) points, in x order."""
+    pts.sort()
+    ax.loglog([x for x, _ in pts], [y for _, y in pts], style, label=label, markersize=4)
+
+
+def finish(ax, xlabel, ylabel=None, title=None, legend_size=8):
+    """The labels, grid and legend every panel shares (None leaves one out)."""
+    ax.set_xlabel(xlabel)
+    if ylabel is not None:
+        ax.set_ylabel(ylabel)
+    if title is not None:
+        ax.set_title(title)
+    ax.grid(True, which="both", alpha=0.3)
+    if legend_size is not None:
+        ax.legend(fontsize=legend_size)
+
+
 def plot_posecell_scaling(runs, roofline, out_dir):
     series = defaultdict(list)  # (stage, threads) -> [(cells, ms)]
     for name, (ms, _) in runs.items():
@@ -74,15 +92,12 @@ def plot_posecell_scaling(runs, roofline, out_dir):
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
     for ax, threads in zip(axes, (1, 2)):
         for (stage, t), pts in sorted(series.items()):
-            if t != threads:
-                continue
-            pts.sort()
-            style = "k--" if stage == "gather roofline" else "-o"
-            ax.loglog([c for c, _ in pts], [m for _, m in pts], style, label=stage, markersize=4)
+            if t == threads:
+                draw(ax, pts, stage, "k--" if stage == "gather roofline" else "-o")
         ax.axhline(100, color="grey", lw=0.8, ls=":", label="100 ms (global target)")
-        ax.set_title(f"pose-cell stages, {threads} thread{'s' if threads > 1 else ''}, 90 beams")
-        ax.set_xlabel("active cells")
-        ax.grid(True, which="both", alpha=0.3)
+        finish(ax, "active cells",
+               title=f"pose-cell stages, {threads} thread{'s' if threads > 1 else ''}, 90 beams",
+               legend_size=None)
     axes[0].set_ylabel("ms per call (median wall time)")
     axes[1].legend(fontsize=8)
     save(fig, out_dir, "perf-posecell-scaling.png")
@@ -96,89 +111,68 @@ def plot_posecell_scaling(runs, roofline, out_dir):
         fig, ax = plt.subplots(figsize=(5.5, 4))
         ax.semilogx([c for c, _ in speed], [s for _, s in speed], "-o")
         ax.axhline(1.7, color="grey", ls=":", label="target 1.7x")
-        ax.set_xlabel("active cells")
-        ax.set_ylabel("full step: 1-thread / 2-thread time")
         ax.set_ylim(0, 2.2)
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend()
+        finish(ax, "active cells", "full step: 1-thread / 2-thread time", legend_size="medium")
         save(fig, out_dir, "perf-speedup.png")
+
+
+def single_thread_beams(source, prefix, select):
+    """[(beams, µs)] of the 1-thread runs of `prefix`; select(parts) gives (beams, threads),
+    or None to skip the run."""
+    pts = []
+    for name, (ms, _) in source.items():
+        p = parts(name)
+        if p[0] != prefix:
+            continue
+        picked = select(p)
+        if picked is not None and picked[1] == 1:
+            pts.append((picked[0], ms * 1e3))
+    return pts
+
+
+def tracking_stage(stage):
+    """BM_Tracking/<stage>/<beams>/<threads>."""
+    return lambda p: (int(p[2]), int(p[3])) if p[1] == stage else None
+
+
+def coherent_roofline(p):
+    """BM_RooflineTracking/<beams>/<threads>/<0 = coherent>."""
+    return (int(p[1]), int(p[2])) if p[3] == "0" else None
 
 
 def plot_beams(runs, roofline, out_dir):
     fig, ax = plt.subplots(figsize=(6, 4.2))
     drawn = False
-    for label, prefix, source in (("observe, tracking packet", "BM_Tracking", runs),
-                                  ("full step, tracking packet", "BM_Tracking", runs),
-                                  ("gather roofline (coherent)", "BM_RooflineTracking", roofline)):
-        pts = []
-        for name, (ms, _) in source.items():
-            p = parts(name)
-            if p[0] != prefix:
-                continue
-            if prefix == "BM_Tracking":
-                if p[1] != label.split(",")[0].replace("full step", "full"):
-                    continue
-                beams, threads = int(p[2]), int(p[3])
-            else:
-                if p[3] != "0":
-                    continue
-                beams, threads = int(p[1]), int(p[2])
-            if threads == 1:
-                pts.append((beams, ms * 1e3))
+    for label, source, prefix, select in (
+            ("observe, tracking packet", runs, "BM_Tracking", tracking_stage("observe")),
+            ("full step, tracking packet", runs, "BM_Tracking", tracking_stage("full")),
+            ("gather roofline (coherent)", roofline, "BM_RooflineTracking", coherent_roofline)):
+        pts = single_thread_beams(source, prefix, select)
         if pts:
-            pts.sort()
-            ax.loglog([b for b, _ in pts], [u for _, u in pts], "-o", label=label, markersize=4)
+            draw(ax, pts, label)
             drawn = True
     if not drawn:
         plt.close(fig)
         return
     ax.axhline(100, color="grey", lw=0.8, ls=":", label="0.1 ms target")
-    ax.set_xlabel("beams")
-    ax.set_ylabel("µs (median, 1 thread)")
-    ax.set_title("tracking (1 017 cells) by beams")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
+    finish(ax, "beams", "µs (median, 1 thread)", "tracking (1 017 cells) by beams")
     save(fig, out_dir, "perf-beams.png")
 
 
-def plot_mcl(runs, out_dir):
+def plot_stages(runs, prefix, out_dir, name, xlabel, ylabel, title):
+    """One line per benchmark <prefix><stage>/<size>: ms against size."""
     series = defaultdict(list)
-    for name, (ms, _) in runs.items():
-        p = parts(name)
-        if len(p) >= 2 and p[0].startswith("mcl"):
-            series[p[0][3:]].append((int(p[1]), ms))
+    for run_name, (ms, _) in runs.items():
+        p = parts(run_name)
+        if len(p) >= 2 and p[0].startswith(prefix):
+            series[p[0][len(prefix):]].append((int(p[1]), ms))
     if not series:
         return
     fig, ax = plt.subplots(figsize=(6, 4.2))
     for stage, pts in sorted(series.items()):
-        pts.sort()
-        ax.loglog([n for n, _ in pts], [m for _, m in pts], "-o", label=stage, markersize=4)
-    ax.set_xlabel("particles")
-    ax.set_ylabel("ms per call (median)")
-    ax.set_title("MCL stages (20 m room, 60 of 360 beams)")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    save(fig, out_dir, "perf-mcl-scaling.png")
-
-
-def plot_grid(runs, out_dir):
-    series = defaultdict(list)
-    for name, (ms, _) in runs.items():
-        p = parts(name)
-        if len(p) >= 2 and p[0].startswith("BM_"):
-            series[p[0][3:]].append((int(p[1]), ms))
-    if not series:
-        return
-    fig, ax = plt.subplots(figsize=(6, 4.2))
-    for stage, pts in sorted(series.items()):
-        pts.sort()
-        ax.loglog([n for n, _ in pts], [m for _, m in pts], "-o", label=stage, markersize=4)
-    ax.set_xlabel("map side (m), square, 0.05 m cells")
-    ax.set_ylabel("ms (median)")
-    ax.set_title("likelihood-grid precompute")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    save(fig, out_dir, "perf-likelihood-grid.png")
+        draw(ax, pts, stage)
+    finish(ax, xlabel, ylabel, title)
+    save(fig, out_dir, name)
 
 
 def main():
@@ -191,8 +185,11 @@ def main():
     roofline = load(os.path.join(src, "roofline.json"))
     plot_posecell_scaling(posecell, roofline, out_dir)
     plot_beams(posecell, roofline, out_dir)
-    plot_mcl(load(os.path.join(src, "mcl.json")), out_dir)
-    plot_grid(load(os.path.join(src, "likelihood_grid.json")), out_dir)
+    plot_stages(load(os.path.join(src, "mcl.json")), "mcl", out_dir, "perf-mcl-scaling.png",
+                "particles", "ms per call (median)", "MCL stages (20 m room, 60 of 360 beams)")
+    plot_stages(load(os.path.join(src, "likelihood_grid.json")), "BM_", out_dir,
+                "perf-likelihood-grid.png", "map side (m), square, 0.05 m cells", "ms (median)",
+                "likelihood-grid precompute")
 
 
 if __name__ == "__main__":
