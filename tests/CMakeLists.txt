@@ -13,6 +13,7 @@ function(bioloc_add_test_suite name folder)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE BIOLOC_DATA_DIR="${BIOLOC_DATA_DIR}"
+                                             BIOLOC_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
                                              BIOLOC_CLI="$<TARGET_FILE:bioloc>")
   bioloc_set_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
