@@ -40,11 +40,11 @@ TEST(CliConvert, RegeneratesTheBundledFreiburgCaseExactly) {
       tmp.file("fr079") + " --source \"Radish, Freiburg building 079\" --gzip");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* file : {"groundtruth.tum", "meta.json", "map.yaml", "map.pgm"}) {
-    EXPECT_EQ(fileBytes(tmp.file(std::string("fr079/") + file)),
-              fileBytes(dataPath(std::string("fr079-tracking/") + file)))
+    EXPECT_EQ(readBytes(tmp.file(std::string("fr079/") + file)),
+              readBytes(dataPath(std::string("fr079-tracking/") + file)))
         << file << " differs from the bundled case";
   }
-  const auto meta = nlohmann::json::parse(fileBytes(tmp.file("fr079/meta.json")));
+  const auto meta = nlohmann::json::parse(readBytes(tmp.file("fr079/meta.json")));
   EXPECT_GE(meta.at("truth_in_free_fraction").get<double>(), 0.99);
 }
 

@@ -20,7 +20,7 @@ nlohmann::json localizeAndEvaluate(const TempDir& tmp, const std::string& case_n
                 "/groundtruth.tum --meta " + dataPath(case_name) + "/meta.json --json " +
                 tmp.file(tag + ".json"));
   EXPECT_EQ(ev.exit_code, 0) << ev.output;
-  return nlohmann::json::parse(fileBytes(tmp.file(tag + ".json")));
+  return nlohmann::json::parse(readBytes(tmp.file(tag + ".json")));
 }
 
 TEST(CliLocalize, MclTracksTheSimulatedMaze) {
@@ -52,8 +52,8 @@ TEST(CliLocalize, SameOutputForOneAndTwoThreads) {
                     tmp.file(std::string(method) + threads + ".tum") + " --quiet");
       ASSERT_EQ(r.exit_code, 0) << r.output;
     }
-    EXPECT_EQ(fileBytes(tmp.file(std::string(method) + "1.tum")),
-              fileBytes(tmp.file(std::string(method) + "2.tum")))
+    EXPECT_EQ(readBytes(tmp.file(std::string(method) + "1.tum")),
+              readBytes(tmp.file(std::string(method) + "2.tum")))
         << method << ": results must not depend on the thread count";
   }
 }
@@ -70,8 +70,8 @@ TEST(CliLocalize, MclSeedChangesTheRunAndRepeatsExactly) {
                       " --method mcl --seed 8 --quiet --output " + tmp.file("c"))
                 .exit_code,
             0);
-  EXPECT_EQ(fileBytes(tmp.file("a")), fileBytes(tmp.file("b")));
-  EXPECT_NE(fileBytes(tmp.file("a")), fileBytes(tmp.file("c")));
+  EXPECT_EQ(readBytes(tmp.file("a")), readBytes(tmp.file("b")));
+  EXPECT_NE(readBytes(tmp.file("a")), readBytes(tmp.file("c")));
 }
 
 TEST(CliLocalize, ConfigFileOverridesAndBadKeysAreRejected) {

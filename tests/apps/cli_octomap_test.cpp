@@ -39,7 +39,7 @@ TEST(CliOctomap, ProjectScanWritesOneRowPerBeam) {
       runBioloc("project-scan " + dataPath("octomap/scan.dat.gz") +
                 " --z-min 0.2 --z-max 1.5 --beams 90 --output " + dir.file("scan.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::string csv = fileBytes(dir.file("scan.csv"));
+  const std::string csv = readBytes(dir.file("scan.csv"));
   EXPECT_EQ(csv.rfind("beam,angle,range,x,y\n", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 91);
   const CommandResult bad = runBioloc("project-scan " + dataPath("octomap/scan.dat.gz") +

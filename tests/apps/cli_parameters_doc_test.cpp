@@ -24,7 +24,7 @@ std::string yamlBlockAfter(const std::string& markdown, const std::string& headi
 }
 
 TEST(CliParametersDoc, DefaultsBlockIsTheDumpOfTheDefaults) {
-  const std::string doc = fileBytes(std::string(BIOLOC_DOCS_DIR) + "/PARAMETERS.md");
+  const std::string doc = readBytes(std::string(BIOLOC_DOCS_DIR) + "/PARAMETERS.md");
   ASSERT_FALSE(doc.empty()) << "cannot read docs/PARAMETERS.md";
   const std::string block = yamlBlockAfter(doc, "## The defaults");
   ASSERT_FALSE(block.empty()) << "docs/PARAMETERS.md has no ```yaml block after its defaults "

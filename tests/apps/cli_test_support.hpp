@@ -1,6 +1,7 @@
 #pragma once
 
-// Runs the bioloc binary for end-to-end tests and captures what it prints.
+// Runs the bioloc binary for end-to-end tests and captures what it prints; TempDir for its
+// inputs and outputs (support/scratch_files.hpp).
 
 #include <gtest/gtest.h>
 
@@ -9,9 +10,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 #include <string>
+
+#include "support/scratch_files.hpp"
 
 namespace bioloc::test {
 
@@ -40,34 +42,12 @@ inline std::string dataPath(const std::string& relative) {
   return std::string(BIOLOC_DATA_DIR) + "/" + relative;
 }
 
-/// @brief The bytes of a file.
-inline std::string fileBytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// @brief A fresh directory removed at the end of the test.
-class TempDir {
+/// @brief A ScratchDir whose paths come as strings, to be spliced into command lines.
+class TempDir : public ScratchDir {
  public:
-  TempDir() {
-    std::random_device seed;
-    for (;;) {
-      path_ = std::filesystem::temp_directory_path() / ("bioloc-cli-" + std::to_string(seed()));
-      if (std::filesystem::create_directory(path_)) break;
-    }
+  [[nodiscard]] std::string file(const std::string& name) const {
+    return ScratchDir::file(name).string();
   }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  [[nodiscard]] std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
 };
 
 }  // namespace bioloc::test

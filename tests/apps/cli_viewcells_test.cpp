@@ -24,7 +24,7 @@ nlohmann::json localizeAndEvaluate(const TempDir& tmp, const std::string& case_n
       runBioloc("evaluate --estimate " + tmp.file("est.tum") + " --groundtruth " + dir +
                 "/groundtruth.tum --meta " + dir + "/meta.json --json " + tmp.file("ev.json"));
   EXPECT_EQ(ev.exit_code, 0) << ev.output;
-  return nlohmann::json::parse(fileBytes(tmp.file("ev.json")));
+  return nlohmann::json::parse(readBytes(tmp.file("ev.json")));
 }
 
 void expectRecoveredWithin(const nlohmann::json& report, double seconds) {
@@ -44,7 +44,7 @@ TEST(CliViewCells, SimulatedKidnapsAreRecoveredWithinFiveSeconds) {
   const nlohmann::json report = localizeAndEvaluate(tmp, "sim-maze-kidnap");
   expectRecoveredWithin(report, 5.0);
   // The landmarks spoke: the events file has a row per injection.
-  EXPECT_GT(lines(fileBytes(tmp.file("events.csv"))), 1u);
+  EXPECT_GT(lines(readBytes(tmp.file("events.csv"))), 1u);
   EXPECT_LT(report.at("after_convergence").at("mean_dist").get<double>(), 0.05);
 }
 
@@ -62,15 +62,15 @@ TEST(CliViewCells, InjectionsAreTheSameForOneAndTwoThreads) {
         tmp.file(std::string("events") + threads + ".csv"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
-  EXPECT_EQ(fileBytes(tmp.file("est1.tum")), fileBytes(tmp.file("est2.tum")));
-  EXPECT_EQ(fileBytes(tmp.file("events1.csv")), fileBytes(tmp.file("events2.csv")));
-  EXPECT_GT(lines(fileBytes(tmp.file("events1.csv"))), 1u);
+  EXPECT_EQ(readBytes(tmp.file("est1.tum")), readBytes(tmp.file("est2.tum")));
+  EXPECT_EQ(readBytes(tmp.file("events1.csv")), readBytes(tmp.file("events2.csv")));
+  EXPECT_GT(lines(readBytes(tmp.file("events1.csv"))), 1u);
 }
 
 TEST(CliViewCells, WithoutLandmarksNothingIsInjected) {
   TempDir tmp;
   localizeAndEvaluate(tmp, "sim-maze-kidnap", "--no-landmarks");
-  EXPECT_EQ(lines(fileBytes(tmp.file("events.csv"))), 1u);  // the header only
+  EXPECT_EQ(lines(readBytes(tmp.file("events.csv"))), 1u);  // the header only
 }
 
 TEST(CliViewCells, MappingPassRegeneratesTheBundledSimulatedLandmarks) {
@@ -85,10 +85,10 @@ TEST(CliViewCells, MappingPassRegeneratesTheBundledSimulatedLandmarks) {
                                       " --poses truepos --output " + tmp.file("mapped"));
   ASSERT_EQ(map.exit_code, 0) << map.output;
   EXPECT_NE(map.output.find("view cells"), std::string::npos) << map.output;
-  const std::string bundled = fileBytes(dataPath("sim-maze-kidnap/landmarks.txt"));
-  EXPECT_EQ(fileBytes(tmp.file("mapped/landmarks.txt")), bundled);
-  EXPECT_EQ(fileBytes(dataPath("sim-maze-tracking/landmarks.txt")), bundled);
-  EXPECT_EQ(fileBytes(dataPath("sim-maze-global/landmarks.txt")), bundled);
+  const std::string bundled = readBytes(dataPath("sim-maze-kidnap/landmarks.txt"));
+  EXPECT_EQ(readBytes(tmp.file("mapped/landmarks.txt")), bundled);
+  EXPECT_EQ(readBytes(dataPath("sim-maze-tracking/landmarks.txt")), bundled);
+  EXPECT_EQ(readBytes(dataPath("sim-maze-global/landmarks.txt")), bundled);
 }
 
 TEST(CliViewCells, MappingPassRegeneratesTheBundledFreiburgLandmarks) {
@@ -97,9 +97,9 @@ TEST(CliViewCells, MappingPassRegeneratesTheBundledFreiburgLandmarks) {
       runBioloc("map --log " + dataPath("radish/freiburg-079-corrected.log.gz") +
                 " --poses laser --output " + tmp.file("mapped"));
   ASSERT_EQ(map.exit_code, 0) << map.output;
-  const std::string bundled = fileBytes(dataPath("fr079-kidnap/landmarks.txt"));
-  EXPECT_EQ(fileBytes(tmp.file("mapped/landmarks.txt")), bundled);
-  EXPECT_EQ(fileBytes(dataPath("fr079-tracking/landmarks.txt")), bundled);
+  const std::string bundled = readBytes(dataPath("fr079-kidnap/landmarks.txt"));
+  EXPECT_EQ(readBytes(tmp.file("mapped/landmarks.txt")), bundled);
+  EXPECT_EQ(readBytes(dataPath("fr079-tracking/landmarks.txt")), bundled);
 }
 
 TEST(CliViewCells, ABrokenLandmarksFileIsAnInputError) {
