@@ -16,6 +16,8 @@
 #include <string>
 #include <string_view>
 
+#include "support/owned_dir.hpp"
+
 namespace bioloc::fuzz {
 
 /// @brief Aborts with a message: libFuzzer saves the input as a crash.
@@ -33,35 +35,23 @@ inline std::string_view asText(const std::uint8_t* data, std::size_t size) {
 ///
 /// One directory per process (the pid is in its name) so parallel fuzz jobs (-jobs=N) do
 /// not overwrite each other's inputs.
-class ScratchDir {
+class ScratchDir : public test::OwnedDir {
  public:
   ScratchDir()
-      : path_(std::filesystem::temp_directory_path() /
-              ("bioloc-fuzz-" + std::to_string(::getpid()))) {
-    std::filesystem::create_directories(path_);
+      : OwnedDir(std::filesystem::temp_directory_path() /
+                 ("bioloc-fuzz-" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(path());
   }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-
-  /// @brief A path inside the directory.
-  [[nodiscard]] std::filesystem::path file(const std::string& name) const { return path_ / name; }
 
   /// @brief Writes bytes to a file in the directory (replacing it) and returns its path.
   std::filesystem::path write(const std::string& name, std::string_view bytes) const {
-    const std::filesystem::path path = file(name);
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    const std::filesystem::path target = file(name);
+    std::ofstream out(target, std::ios::binary | std::ios::trunc);
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.close();
     if (!out) fail("cannot write the scratch file", __FILE__, __LINE__);
-    return path;
+    return target;
   }
-
- private:
-  std::filesystem::path path_;
 };
 
 /// @brief The process's scratch directory (created on first use).

@@ -10,36 +10,26 @@
 #include <iterator>
 #include <random>
 #include <string>
-#include <system_error>
+
+#include "support/owned_dir.hpp"
 
 namespace bioloc::test {
 
+/// @brief A new directory under the system temp dir with a random name, so that suites run
+/// in parallel (ctest -j) never share one.
+inline std::filesystem::path freshTempDir() {
+  std::random_device seed;
+  const auto base = std::filesystem::temp_directory_path();
+  for (;;) {
+    auto path = base / ("bioloc-test-" + std::to_string(seed()));
+    if (std::filesystem::create_directory(path)) return path;
+  }
+}
+
 /// @brief A fresh directory under the system temp dir, removed with everything in it.
-class ScratchDir {
+class ScratchDir : public OwnedDir {
  public:
-  ScratchDir() {
-    // A random name, so that suites run in parallel (ctest -j) never share a directory.
-    std::random_device seed;
-    const auto base = std::filesystem::temp_directory_path();
-    for (;;) {
-      path_ = base / ("bioloc-test-" + std::to_string(seed()));
-      if (std::filesystem::create_directory(path_)) break;
-    }
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-
-  /// @brief A path inside the directory.
-  [[nodiscard]] std::filesystem::path file(const std::string& name) const { return path_ / name; }
-  /// @brief The directory itself.
-  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
+  ScratchDir() : OwnedDir(freshTempDir()) {}
 };
 
 /// @brief Writes bytes to a file as they are (no newline translation).
