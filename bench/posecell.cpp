@@ -1,8 +1,9 @@
-// Pose-cell network: per-stage and full-step timings in the two regimes that matter (a
-// converged packet of ~10^3 cells while tracking; the free space of a maze after a global
-// start), their growth with the number of active cells (10^3 ... 10^7) and with beams
-// (30 ... 1080), and the storage comparison (bricks vs a hash of single cells). The raw
-// grid reads alone are in bench_roofline. Thread count is the last argument.
+// Pose-cell network: per-stage and full-step timings in the regimes that matter (real
+// tracking, replayed from the bundled runs; a wide 1 017-cell packet; the free space of a
+// maze after a global start), their growth with the number of active cells (10^3 ... 10^7)
+// and with beams (30 ... 1080), and the storage comparison (bricks vs a hash of single
+// cells). The raw grid reads alone are in bench_roofline. Thread count is the last
+// argument.
 //
 //   bench_posecell --benchmark_filter=Global --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true
@@ -13,6 +14,9 @@
 
 #include <chrono>
 #include <cstdint>
+#include <exception>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include <tbb/global_control.h>
@@ -21,6 +25,7 @@
 #include "bioloc/core/posecell/axis_pass.hpp"
 #include "bioloc/core/posecell/gaussian_spread.hpp"
 #include "posecell_world.hpp"
+#include "tracking_replay.hpp"
 
 namespace {
 
@@ -84,6 +89,54 @@ void BM_Tracking(benchmark::State& state, Stage stage) {
   runStage(state, bench::tracking(static_cast<int>(state.range(0))), stage,
            static_cast<int>(state.range(1)));
 }
+// Real tracking: 100 consecutive updates of a bundled tracking run (after 1000 scans),
+// replayed from the stored activity. Arguments: case (0 sim-maze-tracking, 1
+// fr079-tracking), threads. Time per update; counters: the mean active
+// cells and the mean of each stage (us) from the network's own stage timings.
+void BM_TrackingReplay(benchmark::State& state) {
+  constexpr std::size_t kWarmup = 1000;
+  constexpr std::size_t kWindow = 100;
+  static const char* const kCases[] = {"sim-maze-tracking", "fr079-tracking"};
+  static std::unique_ptr<bench::TrackingReplay> replays[2];
+  const char* const name = kCases[state.range(0)];
+  auto& replay = replays[state.range(0)];
+  if (!replay) {
+    try {
+      replay = bench::makeTrackingReplay(name, kWarmup, kWindow);
+    } catch (const std::exception& e) {
+      state.SkipWithError((std::string(e.what()) + " (set BIOLOC_DATA_DIR)").c_str());
+      return;
+    }
+  }
+  state.SetLabel(name);
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                            static_cast<std::size_t>(state.range(1)));
+  bioloc::PoseCellNetwork& net = *replay->network;
+  double stages[5] = {};
+  for (auto _ : state) {
+    net.activity() = replay->start;
+    const auto begin = std::chrono::steady_clock::now();
+    for (std::size_t k = 0; k < kWindow; ++k) {
+      net.step(replay->motions[k], &replay->scans[k]);
+      const bioloc::PoseCellStageTimings& t = net.timings();
+      stages[0] += t.path_integration_ms;
+      stages[1] += t.observation_ms;
+      stages[2] += t.excitation_ms + t.inhibition_ms;
+      stages[3] += t.global_inhibition_ms + t.normalization_ms + t.pruning_ms;
+      stages[4] += t.estimate_ms;
+    }
+    state.SetIterationTime(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() /
+        static_cast<double>(kWindow));
+  }
+  const double steps = static_cast<double>(state.iterations()) * static_cast<double>(kWindow);
+  const char* const names[5] = {"path_us", "observe_us", "excite_us", "global_norm_prune_us",
+                                "estimate_us"};
+  for (int i = 0; i < 5; ++i) state.counters[names[i]] = 1e3 * stages[i] / steps;
+  state.counters["cells"] = replay->mean_cells;
+  state.counters["beams"] = static_cast<double>(net.params().max_beams);
+}
+
 void BM_GlobalMaze(benchmark::State& state, Stage stage) {
   runStage(state, bench::global(static_cast<int>(state.range(0)), false), stage,
            static_cast<int>(state.range(1)));
@@ -130,6 +183,13 @@ BENCHMARK_CAPTURE(BM_Tracking, excite, Stage::kExcite)->Apply(stageArgs);
 BENCHMARK_CAPTURE(BM_Tracking, inhibit, Stage::kInhibit)->Apply(stageArgs);
 BENCHMARK_CAPTURE(BM_Tracking, global_norm_prune, Stage::kGlobalNormPrune)->Apply(stageArgs);
 BENCHMARK_CAPTURE(BM_Tracking, estimate, Stage::kEstimate)->Apply(stageArgs);
+
+// 20 windows of 100 updates per repetition (the manual time is per update).
+BENCHMARK(BM_TrackingReplay)
+    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->Iterations(20)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseManualTime();
 
 BENCHMARK_CAPTURE(BM_GlobalMaze, full, Stage::kFull)->Apply(globalStageArgs);
 BENCHMARK_CAPTURE(BM_GlobalMaze, path, Stage::kPath)->Apply(globalStageArgs);

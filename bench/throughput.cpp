@@ -8,12 +8,12 @@
 
 #include <benchmark/benchmark.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 
 #include <tbb/global_control.h>
 
+#include "bench_data.hpp"
 #include "bioloc/frontend/case_directory.hpp"
 #include "bioloc/frontend/localization_run.hpp"
 #include "bioloc/maps/map_loader.hpp"
@@ -22,16 +22,9 @@ namespace {
 
 const char* const kCases[] = {"sim-maze-tracking", "fr079-tracking"};
 
-// The bundled data: $BIOLOC_DATA_DIR, else data/ beside this source file (CMake compiles
-// it by absolute path).
-std::filesystem::path dataDirectory() {
-  if (const char* env = std::getenv("BIOLOC_DATA_DIR")) return env;
-  return std::filesystem::path(__FILE__).parent_path().parent_path() / "data";
-}
-
 // Arguments: case (index into kCases), method (0 posecell, 1 mcl), threads.
 void BM_Localize(benchmark::State& state) {
-  const bioloc::CaseDirectory dir{dataDirectory() / kCases[state.range(0)]};
+  const bioloc::CaseDirectory dir{bench::dataDirectory() / kCases[state.range(0)]};
   if (!std::filesystem::exists(dir.meta())) {
     state.SkipWithError(("no case at " + dir.root.string() + " (set BIOLOC_DATA_DIR)").c_str());
     return;
