@@ -1,10 +1,12 @@
 #include "cloud_pcd_header.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <optional>
 #include <string_view>
 #include <system_error>
@@ -216,7 +218,14 @@ class PcdChecker {
         } else {
           double wide = 0.0;
           std::memcpy(&wide, record + offset[a], sizeof wide);
-          value = static_cast<float>(wide);
+          // A finite double beyond float range has no float (the cast would be undefined):
+          // it reads as infinite, a non-finite point that the projection skips and counts.
+          constexpr float kInf = std::numeric_limits<float>::infinity();
+          if (std::abs(wide) > std::numeric_limits<float>::max()) {
+            value = std::signbit(wide) ? -kInf : kInf;
+          } else {
+            value = static_cast<float>(wide);
+          }
         }
         layout_.binary_xyz[3 * p + static_cast<std::size_t>(a)] = value;
       }

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -61,6 +62,14 @@ std::vector<ScanLogEntry> readScanLog(const std::filesystem::path& path) {
                            std::to_string(fields.size()) + " fields");
     }
     const auto v = parseNumbers<3>(fields, 0, source);
+    // Points are stored as float: a finite double beyond its range would become infinite.
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (std::abs(v[i]) > std::numeric_limits<float>::max()) {
+        throw InputError(source.name(), source.lineNumber(),
+                         "coordinate out of the range of a float (points are stored as float): " +
+                             detail::quoteField(fields[i]));
+      }
+    }
     if (scans.empty()) scans.emplace_back();  // a plain point file: one scan at the origin
     scans.back().points.emplace_back(static_cast<float>(v[0]), static_cast<float>(v[1]),
                                      static_cast<float>(v[2]));

@@ -107,6 +107,19 @@ TEST(CloudIo, BinaryPcdIsDecodedByFieldOffsetsAndSizes) {
     EXPECT_FLOAT_EQ(cloud[static_cast<std::size_t>(i)].y(), -1.25f * static_cast<float>(i));
     EXPECT_FLOAT_EQ(cloud[static_cast<std::size_t>(i)].z(), 1e3f + static_cast<float>(i));
   }
+  // A double beyond float range reads as infinite (non-finite: skipped by the projection),
+  // not as whatever an undefined cast gives.
+  std::string huge;
+  for (const double v : {1e300, -1e300, 2.0}) huge.append(reinterpret_cast<const char*>(&v), 8);
+  test::writeBytes(dir.file("huge.pcd"),
+                   "FIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\n"
+                   "POINTS 1\nDATA binary\n" +
+                       huge);
+  const Cloud3D far = readPcd(dir.file("huge.pcd"));
+  ASSERT_EQ(far.size(), 1u);
+  EXPECT_EQ(far[0].x(), std::numeric_limits<float>::infinity());
+  EXPECT_EQ(far[0].y(), -std::numeric_limits<float>::infinity());
+  EXPECT_EQ(far[0].z(), 2.0f);
   // Integer coordinates are not decoded: a clear error, not a guess.
   test::writeBytes(dir.file("int.pcd"),
                    "FIELDS x y z\nSIZE 4 4 4\nTYPE I I I\nCOUNT 1 1 1\nWIDTH 1\n"

@@ -49,10 +49,17 @@ TEST(CloudScanLog, APlainPointFileIsOneScanAtTheOrigin) {
 TEST(CloudScanLog, BadLinesNameFileAndLine) {
   test::ScratchDir dir;
   const std::pair<std::string, std::size_t> bad[] = {
-      {"1 2 3\n1 2\n", 2},     {"1 2 3\n1 2 3 4\n", 2},
-      {"NODE 0 0 0 0 0\n", 1}, {"# c\nNODE 0 0 0 0 0 zero\n", 2},
-      {"1 2 x\n", 1},          {"1 2 3\n\n1 inf 3\n", 3},
-      {"1 2 nan\n", 1},        {"POINT 1 2\n", 1},
+      {"1 2 3\n1 2\n", 2},
+      {"1 2 3\n1 2 3 4\n", 2},
+      {"NODE 0 0 0 0 0\n", 1},
+      {"# c\nNODE 0 0 0 0 0 zero\n", 2},
+      {"1 2 x\n", 1},
+      {"1 2 3\n\n1 inf 3\n", 3},
+      {"1 2 nan\n", 1},
+      {"POINT 1 2\n", 1},
+      // finite as a double, infinite as the float a point is stored in (found by fuzz_scan_log)
+      {"1 2 3\n0.5 -4.4e60 0.5\n", 2},
+      {"1e39 0 0\n", 1},
   };
   int n = 0;
   for (const auto& [text, line] : bad) {
