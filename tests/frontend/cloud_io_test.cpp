@@ -13,6 +13,12 @@
 namespace bioloc {
 namespace {
 
+// The bytes of a value as a binary PCD stores it (this machine's order, as PCL writes it).
+template <typename T>
+void appendBytes(std::string& out, const T v) {
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 // Little-endian float32 bytes, built by hand (independent of the writer under test).
@@ -87,14 +93,11 @@ TEST(CloudIo, BinaryPcdIsDecodedByFieldOffsetsAndSizes) {
   // from PCL (whose binary reader crashed on a fuzzed file).
   test::ScratchDir dir;
   std::string body;
-  const auto put = [&body](const auto v) {
-    body.append(reinterpret_cast<const char*>(&v), sizeof v);
-  };
   for (int i = 0; i < 3; ++i) {
-    put(static_cast<float>(100 + i));  // intensity
-    put(0.5 + i);
-    put(-1.25 * i);
-    put(1e3 + i);
+    appendBytes(body, static_cast<float>(100 + i));  // intensity
+    appendBytes(body, 0.5 + i);
+    appendBytes(body, -1.25 * i);
+    appendBytes(body, 1e3 + i);
   }
   test::writeBytes(dir.file("wide.pcd"),
                    "VERSION 0.7\nFIELDS intensity x y z\nSIZE 4 8 8 8\nTYPE F F F F\n"
@@ -107,25 +110,28 @@ TEST(CloudIo, BinaryPcdIsDecodedByFieldOffsetsAndSizes) {
     EXPECT_FLOAT_EQ(cloud[static_cast<std::size_t>(i)].y(), -1.25f * static_cast<float>(i));
     EXPECT_FLOAT_EQ(cloud[static_cast<std::size_t>(i)].z(), 1e3f + static_cast<float>(i));
   }
-  // A double beyond float range reads as infinite (non-finite: skipped by the projection),
-  // not as whatever an undefined cast gives.
-  std::string huge;
-  for (const double v : {1e300, -1e300, 2.0}) huge.append(reinterpret_cast<const char*>(&v), 8);
-  test::writeBytes(dir.file("huge.pcd"),
-                   "FIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\n"
-                   "POINTS 1\nDATA binary\n" +
-                       huge);
-  const Cloud3D far = readPcd(dir.file("huge.pcd"));
-  ASSERT_EQ(far.size(), 1u);
-  EXPECT_EQ(far[0].x(), std::numeric_limits<float>::infinity());
-  EXPECT_EQ(far[0].y(), -std::numeric_limits<float>::infinity());
-  EXPECT_EQ(far[0].z(), 2.0f);
   // Integer coordinates are not decoded: a clear error, not a guess.
   test::writeBytes(dir.file("int.pcd"),
                    "FIELDS x y z\nSIZE 4 4 4\nTYPE I I I\nCOUNT 1 1 1\nWIDTH 1\n"
                    "DATA binary\n" +
                        std::string(12, '\0'));
   test::expectInputError([&] { readPcd(dir.file("int.pcd")); }, dir.file("int.pcd"), 0);
+}
+
+TEST(CloudIo, BinaryPcdDoublesBeyondFloatRangeReadAsInfinite) {
+  // Not as whatever an undefined cast gives: a non-finite point, which the projection skips.
+  test::ScratchDir dir;
+  std::string body;
+  for (const double v : {1e300, -1e300, 2.0}) appendBytes(body, v);
+  test::writeBytes(dir.file("huge.pcd"),
+                   "FIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\n"
+                   "POINTS 1\nDATA binary\n" +
+                       body);
+  const Cloud3D far = readPcd(dir.file("huge.pcd"));
+  ASSERT_EQ(far.size(), 1u);
+  EXPECT_EQ(far[0].x(), std::numeric_limits<float>::infinity());
+  EXPECT_EQ(far[0].y(), -std::numeric_limits<float>::infinity());
+  EXPECT_EQ(far[0].z(), 2.0f);
 }
 
 TEST(CloudIo, PcdWithoutPointsIsAnEmptyCloud) {
