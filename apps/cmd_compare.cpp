@@ -1,7 +1,6 @@
 // `bioloc compare`: run both localizers on a case, evaluate, tabulate and plot.
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -10,7 +9,12 @@
 #include "bioloc/core/error.hpp"
 #include "bioloc/frontend/case_directory.hpp"
 #include "bioloc/frontend/comparison_study.hpp"
+#include "bioloc/io/output_directory.hpp"
+#include "child_process.hpp"
+#include "command_files.hpp"
 #include "command_registry.hpp"
+#include "option_checks.hpp"
+#include "progress_line.hpp"
 #include "thread_limit.hpp"
 
 namespace bioloc::cli {
@@ -20,6 +24,7 @@ namespace fs = std::filesystem;
 
 struct CompareOptions {
   std::string case_dir, output, methods = "posecell,mcl", config, preset = "default", landmarks;
+  std::string laser = "auto";
   int runs = 1;
   int threads = 0;
   bool plots = true, quiet = false, global = false;
@@ -77,16 +82,33 @@ void printTable(const CompareOptions& o, const std::vector<MethodRun>& runs, con
   }
 }
 
-// Plots are a convenience: a machine without matplotlib still gets the numbers.
-void plot(const CompareOptions& o) {
-  const fs::path script = fs::path(BIOLOC_SCRIPTS_DIR) / "plot_compare.py";
-  const char* python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string command = std::string(python) + " \"" + script.string() + "\" \"" + o.output +
-                              "\"" + (o.quiet ? " > /dev/null" : "");
-  if (std::system(command.c_str()) != 0) {
-    std::fprintf(stderr, "bioloc: warning: plotting failed (needs python3-matplotlib): %s\n",
-                 command.c_str());
+// Plots are a convenience: a machine without matplotlib still gets the numbers. The
+// script draws into the staging directory, so the figures appear with the results.
+void plot(const fs::path& results_dir, bool quiet) {
+  const fs::path script = findScript("plot_compare.py");
+  if (script.empty()) {
+    std::fprintf(stderr, "bioloc: warning: no figures: plot_compare.py is not installed\n");
+    return;
   }
+  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const ChildExit done = runChild({python, script.string(), results_dir.string()}, quiet);
+  if (!done.started) {
+    std::fprintf(stderr, "bioloc: warning: no figures: cannot run %s\n", python.c_str());
+  } else if (done.exit_code == 3) {
+    std::fprintf(stderr, "bioloc: warning: no figures: plotting needs python3-matplotlib\n");
+  } else if (done.exit_code != 0) {
+    std::fprintf(stderr, "bioloc: warning: no figures: %s failed (%s %d)\n",
+                 script.filename().c_str(), done.signal != 0 ? "signal" : "exit code",
+                 done.signal != 0 ? done.signal : done.exit_code);
+  }
+}
+
+void checkFiles(const CompareOptions& o) {
+  CommandFiles files;
+  files.caseDirectory(o.case_dir);
+  files.input(o.config);
+  files.input(o.landmarks);
+  files.outputDirectory(o.output);
 }
 
 }  // namespace
@@ -114,7 +136,9 @@ void registerCompare(CLI::App& app, CommandRegistry& registry) {
   sub->add_option("--runs", o->study.runs, "Seeded runs per method")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
-  sub->add_option("--seed", o->study.first_seed, "Seed of the first run")->capture_default_str();
+  sub->add_option("--seed", o->study.first_seed, "Seed of the first run")
+      ->capture_default_str()
+      ->check(seedNumber());
   sub->add_option("--preset", o->preset, "Parameter preset (see localize --help)")
       ->capture_default_str();
   sub->add_option("--config", o->config, "YAML file of parameters")->check(CLI::ExistingFile);
@@ -124,29 +148,44 @@ void registerCompare(CLI::App& app, CommandRegistry& registry) {
   sub->add_flag("!--no-landmarks", o->study.use_case_landmarks,
                 "Pose cells: no view cells, even if the case has landmarks");
   sub->add_option("--threads", o->threads, "Worker threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1024));
   sub->add_flag("!--no-plots", o->plots, "Do not draw the PNG figures");
+  sub->add_option("--laser", o->laser,
+                  "Laser stream of the log: auto, FLASER, RLASER or ROBOTLASER1")
+      ->capture_default_str();
   sub->add_flag("--quiet", o->quiet, "No progress display");
   registry.add(sub, [o] {
     o->study.methods = splitList(o->methods);
     for (const std::string& m : o->study.methods) parseLocalizationMethod(m);
+    o->study.laser = parseLaserChoice(o->laser);
     o->study.config = localizationPreset(o->preset);
     if (!o->config.empty()) applyConfigYaml(o->config, o->study.config);
     if (!o->landmarks.empty()) o->study.landmarks = o->landmarks;
     if (!o->quiet) {
-      o->study.progress = [](const std::string& method, int run, int runs, const RunProgress& p) {
-        std::fprintf(stderr, "\r  %-8s run %d/%d: %zu scans, %.1f s of log in %.1f s   ",
-                     method.c_str(), run + 1, runs, p.scans, p.log_seconds, p.wall_seconds);
+      // One line per run: each method's progress starts on a line of its own.
+      auto line = std::make_shared<std::unique_ptr<ProgressLine>>();
+      auto current = std::make_shared<std::pair<std::string, int>>();
+      o->study.progress = [line, current](const std::string& method, int run, int runs,
+                                          const RunProgress& p) {
+        if (!*line || current->first != method || current->second != run) {
+          *line = std::make_unique<ProgressLine>();
+          *current = {method, run};
+        }
+        (*line)->show("  %-8s run %d/%d: %zu scans, %.1f s of log in %.1f s", method.c_str(),
+                      run + 1, runs, p.scans, p.log_seconds, p.wall_seconds);
       };
     }
+    checkFiles(*o);
+    const CaseMeta meta = readCaseMeta(CaseDirectory{o->case_dir}.meta());
+    io::OutputDirectory out(o->output, comparisonOutputLayout());
     const ThreadLimit limit(o->threads);
-    const std::vector<MethodRun> runs = runComparison(o->case_dir, o->output, o->study);
-    if (!o->quiet) std::fputc('\n', stderr);
-    const fs::path out(o->output);
-    writeComparisonJson(out / "results.json", o->case_dir, o->study, runs);
-    writeComparisonCsv(out / "results.csv", runs);
-    printTable(*o, runs, readCaseMeta(CaseDirectory{o->case_dir}.meta()));
-    if (o->plots) plot(*o);
+    const std::vector<MethodRun> runs = runComparison(o->case_dir, out.staging(), o->study);
+    o->study.progress = nullptr;  // ends the last progress line
+    writeComparisonJson(out.file("results.json"), o->case_dir, o->study, runs);
+    writeComparisonCsv(out.file("results.csv"), runs);
+    if (o->plots) plot(out.staging(), o->quiet);
+    out.commit();
+    printTable(*o, runs, meta);
     return 0;
   });
 }

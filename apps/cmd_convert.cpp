@@ -7,7 +7,10 @@
 
 #include "bioloc/core/error.hpp"
 #include "bioloc/frontend/radish_converter.hpp"
+#include "bioloc/io/output_directory.hpp"
+#include "command_files.hpp"
 #include "command_registry.hpp"
+#include "option_checks.hpp"
 
 namespace bioloc::cli {
 namespace {
@@ -49,16 +52,18 @@ void registerConvert(CLI::App& app, CommandRegistry& registry) {
       ->check(CLI::Range(0, 10));
   sub->add_option("--kidnap-first", opt->params.first_kidnap_time,
                   "Seconds after the start of the first kidnap")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(nonNegativeNumber());
   sub->add_option("--kidnap-spacing", opt->params.kidnap_spacing, "Seconds between kidnaps")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(positiveNumber());
   sub->add_option("--resolution", opt->params.mapping.resolution, "Map resolution, m/cell")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   sub->add_option("--max-range", opt->params.mapping.max_range,
                   "Readings longer than this (m) are not used for mapping")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   sub->add_option("--source", opt->params.source_name,
                   "Name of the data set for meta.json, e.g. \"Radish, Freiburg building 079\"");
   sub->add_flag("--gzip", opt->params.compress_log, "Write run.log.gz instead of run.log");
@@ -68,10 +73,10 @@ void registerConvert(CLI::App& app, CommandRegistry& registry) {
   sub->add_flag("--force", opt->force, "Write into a non-empty output directory");
 
   registry.add(sub, [opt] {
-    namespace fs = std::filesystem;
-    if (fs::exists(opt->output) && !fs::is_empty(opt->output) && !opt->force) {
-      throw ConfigError(opt->output + " exists and is not empty (use --force to overwrite)");
-    }
+    CommandFiles files;
+    files.input(opt->log);
+    files.outputDirectory(opt->output);
+    io::refuseNonEmptyDirectory(opt->output, opt->force, "--force");
     const RadishConversionReport r = convertRadish(opt->log, opt->output, opt->params);
     std::printf("case %s\n", opt->output.c_str());
     std::printf("  scans       %zu of %zu in the source, %zu ODOM lines\n", r.output_scans,

@@ -3,7 +3,6 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -13,7 +12,10 @@
 #include "bioloc/frontend/case_directory.hpp"
 #include "bioloc/frontend/evaluation_json.hpp"
 #include "bioloc/frontend/tum_io.hpp"
+#include "bioloc/io/output_file.hpp"
+#include "command_files.hpp"
 #include "command_registry.hpp"
+#include "option_checks.hpp"
 
 namespace bioloc::cli {
 namespace {
@@ -65,17 +67,22 @@ void registerEvaluate(CLI::App& app, CommandRegistry& registry) {
   sub->add_option("--tolerance", opt->params.association_tolerance,
                   "Association tolerance in seconds")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
   sub->add_option("--threshold", opt->params.error_threshold,
                   "Distance error (m) under which a pose counts as localized")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   sub->add_option("--hold", opt->params.hold_time,
                   "Seconds the error must stay under the threshold to count as converged")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
 
   registry.add(sub, [opt] {
+    CommandFiles files;
+    files.input(opt->estimate);
+    files.input(opt->groundtruth);
+    files.input(opt->meta);
+    files.output(opt->json);
     const Trajectory estimate = readTum(opt->estimate);
     const Trajectory truth = readTum(opt->groundtruth);
     std::vector<double> kidnaps;
@@ -103,11 +110,8 @@ void registerEvaluate(CLI::App& app, CommandRegistry& registry) {
         std::printf("kidnap at %.2f s: not recovered\n", k.stamp);
       }
     }
-    if (!opt->json.empty()) {
-      std::ofstream out(opt->json);
-      out << evaluationToJson(report).dump(2) << '\n';
-      if (!out) throw InputError(opt->json, "cannot write");
-    }
+    if (!opt->json.empty())
+      io::writeFileAtomically(opt->json, evaluationToJson(report).dump(2) + '\n');
     return report.whole_run.n > 0 ? 0 : 1;
   });
 }

@@ -4,7 +4,6 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -16,8 +15,12 @@
 #include "bioloc/frontend/localization_run.hpp"
 #include "bioloc/frontend/tum_io.hpp"
 #include "bioloc/frontend/view_cell_events.hpp"
+#include "bioloc/io/output_file.hpp"
 #include "bioloc/maps/map_loader.hpp"
+#include "command_files.hpp"
 #include "command_registry.hpp"
+#include "option_checks.hpp"
+#include "progress_line.hpp"
 #include "thread_limit.hpp"
 
 namespace bioloc::cli {
@@ -27,7 +30,7 @@ namespace fs = std::filesystem;
 
 struct LocalizeOptions {
   std::string case_dir, map, log, output, method = "posecell", config, preset = "default";
-  std::string summary_json, landmarks, events;
+  std::string summary_json, landmarks, events, laser = "auto";
   std::vector<double> initial_pose, initial_sigma;
   bool global = false, quiet = false, dump_config = false, no_landmarks = false;
   int threads = 0;
@@ -41,73 +44,100 @@ std::string casePath(const LocalizeOptions& o, const std::string& given, const f
   return in_case.string();
 }
 
-int runLocalize(const LocalizeOptions& o) {
+LocalizationConfig loadConfig(const LocalizeOptions& o) {
   LocalizationConfig config = localizationPreset(o.preset);
   if (!o.config.empty()) applyConfigYaml(o.config, config);
   if (o.seed) {
     config.mcl.seed = *o.seed;
     config.posecell.network.seed = *o.seed;
   }
-  if (o.dump_config) {
-    std::fputs(configToYaml(config).c_str(), stdout);
-    return 0;
-  }
+  return config;
+}
 
+// What the run reads and writes, found and checked before any work.
+struct LocalizeFiles {
+  std::string map, log;
+  std::optional<fs::path> landmarks;
+};
+
+LocalizeFiles checkFiles(const LocalizeOptions& o) {
   const CaseDirectory dir{o.case_dir};
-  const std::string map_path = casePath(o, o.map, dir.mapYaml());
-  const std::string log_path = casePath(o, o.log, dir.runLog());
-  if (map_path.empty() || log_path.empty()) {
-    throw ConfigError("give --map and --log, or --case DIR");
-  }
+  LocalizeFiles f{casePath(o, o.map, dir.mapYaml()), casePath(o, o.log, dir.runLog()), {}};
+  if (f.map.empty() || f.log.empty()) throw ConfigError("give --map and --log, or --case DIR");
   if (o.output.empty()) throw ConfigError("give --output EST.tum");
+  if (!o.landmarks.empty()) {
+    f.landmarks = o.landmarks;
+  } else if (!o.case_dir.empty() && !o.no_landmarks && fs::exists(dir.landmarks())) {
+    f.landmarks = dir.landmarks();
+  }
+  if (o.no_landmarks) f.landmarks.reset();
+  CommandFiles files;
+  files.caseDirectory(o.case_dir);
+  files.map(f.map);
+  files.input(f.log);
+  files.input(o.config);
+  files.input(o.landmarks);
+  files.output(o.output);
+  files.output(o.events);
+  files.output(o.summary_json);
+  return f;
+}
 
+LocalizationRunOptions runOptions(const LocalizeOptions& o, const LocalizeFiles& files,
+                                  const LocalizationConfig& config) {
   LocalizationRunOptions run;
   run.method = parseLocalizationMethod(o.method);
   run.config = config;
   if (!o.initial_pose.empty()) {
     run.initial_pose = Pose2D{o.initial_pose[0], o.initial_pose[1], o.initial_pose[2]};
   } else if (!o.case_dir.empty() && !o.global) {
-    const CaseMeta meta = readCaseMeta(dir.meta());
+    const CaseMeta meta = readCaseMeta(CaseDirectory{o.case_dir}.meta());
     run.initial_pose = meta.initial_pose;
     if (meta.initial_sigma) run.initial_sigma = *meta.initial_sigma;
   }
   if (!o.initial_sigma.empty()) run.initial_sigma = {o.initial_sigma[0], o.initial_sigma[1]};
   if (o.global) run.initial_pose.reset();
-  if (!o.landmarks.empty()) {
-    run.landmarks = o.landmarks;
-  } else if (!o.case_dir.empty() && !o.no_landmarks && fs::exists(dir.landmarks())) {
-    run.landmarks = dir.landmarks();
-  }
-  if (o.no_landmarks) run.landmarks.reset();
+  run.landmarks = files.landmarks;
+  run.laser = parseLaserChoice(o.laser);
   if (!o.quiet) {
-    run.progress = [](const RunProgress& p) {
-      std::fprintf(stderr, "\r  %zu scans (%zu updates), %.1f s of log in %.1f s wall   ", p.scans,
-                   p.updates, p.log_seconds, p.wall_seconds);
+    auto line = std::make_shared<ProgressLine>();
+    run.progress = [line](const RunProgress& p) {
+      line->show("  %zu scans (%zu updates), %.1f s of log in %.1f s wall", p.scans, p.updates,
+                 p.log_seconds, p.wall_seconds);
     };
   }
+  return run;
+}
 
-  const ThreadLimit limit(o.threads);
-  const OccupancyGrid map = loadMap(map_path, o.map_options);
-  LocalizationRunResult r = runLocalization(map, log_path, run);
-  if (!o.quiet) std::fputc('\n', stderr);
-  sortByStampWarning(r.trajectory);
-  writeTum(o.output, r.trajectory);
+void warnSkippedLasers(const LocalizationRunResult& r) {
+  if (r.skipped_laser_messages == 0 || !r.laser_type) return;
+  std::fprintf(stderr,
+               "bioloc: warning: the log has several laser streams; used %s, skipped %zu "
+               "messages of the others (choose with --laser)\n",
+               std::string(carmen::laserTypeName(*r.laser_type)).c_str(), r.skipped_laser_messages);
+}
 
+// The parallelism in effect: --threads if given, else what TBB chose for this machine.
+int threadsInEffect() {
+  return static_cast<int>(
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+}
+
+void printReport(const LocalizeOptions& o, const LocalizationRunOptions& run,
+                 const LocalizationRunResult& r) {
   const double ms_per_update =
       r.updates > 0 ? 1e3 * r.update_seconds / static_cast<double>(r.updates) : 0.0;
   const double scans_per_s =
       r.wall_seconds > 0 ? static_cast<double>(r.scans) / r.wall_seconds : 0.0;
-  // The parallelism in effect: --threads if given, else what TBB chose for this machine.
-  const auto thread_count = static_cast<int>(
-      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
   std::printf(
       "%s: %zu scans, %zu updates, %.3f ms per update, %.0f scans/s end to end "
       "(%.2f s wall, %.2f s setup, %d threads)\n",
       o.method.c_str(), r.scans, r.updates, ms_per_update, scans_per_s, r.wall_seconds,
-      r.setup_seconds, thread_count);
+      r.setup_seconds, threadsInEffect());
   if (r.reinitializations > 0) {
-    std::printf("%s: all activity died %zu times; re-initialized globally each time\n",
-                o.method.c_str(), r.reinitializations);
+    std::printf(
+        "%s: the belief died or left the map %zu times; re-initialized globally each time\n",
+        o.method.c_str(), r.reinitializations);
   }
   if (run.landmarks && run.method == LocalizationMethod::PoseCell) {
     const ViewCellStats& v = r.view_cell_stats;
@@ -116,26 +146,49 @@ int runLocalize(const LocalizeOptions& o) {
         "hypotheses injected\n",
         r.view_cells, v.extractions, v.recognitions, v.injections);
   }
-  if (!o.events.empty()) writeInjectionsCsv(o.events, r.injections);
-  if (!o.summary_json.empty()) {
-    const nlohmann::json j = {{"method", o.method},
-                              {"scans", r.scans},
-                              {"updates", r.updates},
-                              {"wall_s", r.wall_seconds},
-                              {"setup_s", r.setup_seconds},
-                              {"update_s", r.update_seconds},
-                              {"ms_per_update", ms_per_update},
-                              {"scans_per_s", scans_per_s},
-                              {"threads", thread_count},
-                              {"reinitializations", r.reinitializations},
-                              {"view_cells", r.view_cells},
-                              {"landmark_extractions", r.view_cell_stats.extractions},
-                              {"landmark_recognitions", r.view_cell_stats.recognitions},
-                              {"injections", r.view_cell_stats.injections}};
-    std::ofstream out(o.summary_json);
-    out << j.dump(2) << '\n';
-    if (!out) throw InputError(o.summary_json, "cannot write");
+}
+
+void writeSummaryJson(const LocalizeOptions& o, const LocalizationRunResult& r) {
+  const double ms_per_update =
+      r.updates > 0 ? 1e3 * r.update_seconds / static_cast<double>(r.updates) : 0.0;
+  const double scans_per_s =
+      r.wall_seconds > 0 ? static_cast<double>(r.scans) / r.wall_seconds : 0.0;
+  const nlohmann::json j = {{"method", o.method},
+                            {"scans", r.scans},
+                            {"updates", r.updates},
+                            {"wall_s", r.wall_seconds},
+                            {"setup_s", r.setup_seconds},
+                            {"update_s", r.update_seconds},
+                            {"ms_per_update", ms_per_update},
+                            {"scans_per_s", scans_per_s},
+                            {"threads", threadsInEffect()},
+                            {"reinitializations", r.reinitializations},
+                            {"view_cells", r.view_cells},
+                            {"landmark_extractions", r.view_cell_stats.extractions},
+                            {"landmark_recognitions", r.view_cell_stats.recognitions},
+                            {"injections", r.view_cell_stats.injections}};
+  io::writeFileAtomically(o.summary_json, j.dump(2) + '\n');
+}
+
+int runLocalize(const LocalizeOptions& o) {
+  const LocalizationConfig config = loadConfig(o);
+  if (o.dump_config) {
+    std::fputs(configToYaml(config).c_str(), stdout);
+    return 0;
   }
+  const LocalizeFiles files = checkFiles(o);
+  LocalizationRunOptions run = runOptions(o, files, config);
+
+  const ThreadLimit limit(o.threads);
+  const OccupancyGrid map = loadMap(files.map, o.map_options);
+  LocalizationRunResult r = runLocalization(map, files.log, run);
+  run.progress = nullptr;  // ends the progress line
+  warnSkippedLasers(r);
+  sortByStampWarning(r.trajectory);
+  writeTum(o.output, r.trajectory);
+  printReport(o, run, r);
+  if (!o.events.empty()) writeInjectionsCsv(o.events, r.injections);
+  if (!o.summary_json.empty()) writeSummaryJson(o, r);
   return 0;
 }
 
@@ -170,18 +223,22 @@ void registerLocalize(CLI::App& app, CommandRegistry& registry) {
       ->check(CLI::ExistingDirectory);
   sub->add_option("--map", o->map, "ROS map YAML, or OctoMap .bt/.ot with --z-min/--z-max")
       ->check(CLI::ExistingFile);
-  sub->add_option("--z-min", o->map_options.z_min, "OctoMap --map: bottom of the height band, m");
-  sub->add_option("--z-max", o->map_options.z_max, "OctoMap --map: top of the height band, m");
+  sub->add_option("--z-min", o->map_options.z_min, "OctoMap --map: bottom of the height band, m")
+      ->check(finiteNumber());
+  sub->add_option("--z-max", o->map_options.z_max, "OctoMap --map: top of the height band, m")
+      ->check(finiteNumber());
   sub->add_option("--log", o->log, "CARMEN log (.log, .clf, .gz)")->check(CLI::ExistingFile);
   sub->add_option("--method", o->method, "posecell or mcl")
       ->capture_default_str()
       ->check(CLI::IsMember({"posecell", "mcl"}));
   sub->add_option("--output", o->output, "Estimated trajectory to write (TUM)");
   sub->add_option("--initial-pose", o->initial_pose, "Initial estimate X,Y,YAW (m, m, rad)")
+      ->check(finiteNumber())
       ->delimiter(',')
       ->expected(3);
   sub->add_option("--initial-sigma", o->initial_sigma,
                   "Standard deviations SXY,SYAW of the initial estimate (m, rad)")
+      ->check(nonNegativeNumber())
       ->delimiter(',')
       ->expected(2);
   sub->add_flag("--global", o->global, "Ignore any initial pose: localize globally");
@@ -191,15 +248,20 @@ void registerLocalize(CLI::App& app, CommandRegistry& registry) {
   sub->add_option("--config", o->config, "YAML file of parameters (overrides the preset)")
       ->check(CLI::ExistingFile);
   sub->add_flag("--dump-config", o->dump_config, "Print the parameters in effect and exit");
-  sub->add_option("--seed", o->seed, "Seed of the random numbers (same seed, same output)");
+  sub->add_option("--seed", o->seed, "Seed of the random numbers (same seed, same output)")
+      ->check(seedNumber());
   sub->add_option("--threads", o->threads, "Worker threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1024));
   sub->add_option("--summary-json", o->summary_json, "Write the run's cost figures as JSON");
   sub->add_option("--landmarks", o->landmarks,
                   "Pose cells: landmarks file of the view cells (default: the case's)")
       ->check(CLI::ExistingFile);
   sub->add_flag("--no-landmarks", o->no_landmarks, "Pose cells: no view cells");
   sub->add_option("--events", o->events, "Write the view-cell injections as CSV");
+  sub->add_option("--laser", o->laser,
+                  "Laser stream of the log: auto (the first type in the log), FLASER, RLASER "
+                  "or ROBOTLASER1")
+      ->capture_default_str();
   sub->add_flag("--quiet", o->quiet, "No progress line");
   registry.add(sub, [o] { return runLocalize(*o); });
 }

@@ -11,9 +11,12 @@
 #include "bioloc/frontend/landmark_mapping.hpp"
 #include "bioloc/frontend/localization_config.hpp"
 #include "bioloc/frontend/log_mapping.hpp"
+#include "bioloc/io/output_directory.hpp"
 #include "bioloc/maps/octomap_slicer.hpp"
 #include "bioloc/maps/ros_map_io.hpp"
+#include "command_files.hpp"
 #include "command_registry.hpp"
+#include "option_checks.hpp"
 
 namespace bioloc::cli {
 namespace {
@@ -24,6 +27,73 @@ struct MapOptions {
   std::optional<double> z_min, z_max;
   LogOddsMapperParams params;
 };
+
+// A map directory: the YAML, its image and the view cells of the mapping pass.
+io::DirectoryLayout mapLayout() { return {{"map.yaml", "map.pgm", "landmarks.txt"}, {}}; }
+
+void checkFiles(const MapOptions& o) {
+  if (o.octomap.empty() && o.log.empty())
+    throw ConfigError("give --log (with --poses) or --octomap");
+  if (!o.octomap.empty() && (!o.z_min || !o.z_max)) {
+    throw ConfigError("--octomap needs --z-min and --z-max");
+  }
+  CommandFiles files;
+  files.input(o.octomap);
+  files.input(o.log);
+  files.input(o.config);
+  if (o.poses != "laser" && o.poses != "truepos") files.input(o.poses);
+  files.outputDirectory(o.output);
+}
+
+void printMap(const std::filesystem::path& yaml, const OccupancyGrid& map) {
+  const GridGeometry& g = map.geometry();
+  std::printf("map %s: %d x %d cells at %.3f m", yaml.string().c_str(), g.width, g.height,
+              g.resolution);
+}
+
+int sliceOctomap(const MapOptions& o, bool resolution_given) {
+  const double cell = resolution_given ? o.params.resolution : 0.0;
+  io::OutputDirectory out(o.output, mapLayout());
+  const OccupancyGrid map = loadOctomapSlice(o.octomap, {*o.z_min, *o.z_max, cell});
+  saveRosMap(map, out.file("map.yaml"));
+  out.commit();
+  printMap(std::filesystem::path(o.output) / "map.yaml", map);
+  std::printf(", slice [%g, %g] m of %s\n", *o.z_min, *o.z_max, o.octomap.c_str());
+  return 0;
+}
+
+int mapFromLog(const MapOptions& o) {
+  LocalizationConfig config;
+  if (!o.config.empty()) applyConfigYaml(o.config, config);
+  io::OutputDirectory out(o.output, mapLayout());
+  LogMappingReport report;
+  const std::vector<PosedScan> scans =
+      posedScansFromLog(o.log, parseMappingPoseSource(o.poses), &report);
+  const OccupancyGrid map = buildOccupancyMap(scans, o.params);
+  saveRosMap(map, out.file("map.yaml"));
+  LandmarkMappingReport lm;
+  std::vector<StoredViewCell> cells;
+  if (o.landmarks) {
+    cells = viewCellsFromScans(scans, config.posecell.viewcells, &lm);
+    writeLandmarksFile(out.file("landmarks.txt"), cells,
+                       "bioloc map: view cells of the mapping pass over " +
+                           std::filesystem::path(o.log).filename().string() + " (--poses " +
+                           std::filesystem::path(o.poses).filename().string() + ")");
+  }
+  out.commit();
+  printMap(std::filesystem::path(o.output) / "map.yaml", map);
+  std::printf(" from %zu scans", report.scans_used);
+  if (report.scans_skipped > 0) std::printf(" (%zu without a pose skipped)", report.scans_skipped);
+  std::printf("\n");
+  if (o.landmarks) {
+    std::printf(
+        "landmarks %s: %zu view cells from %zu scans (%.1f corners per scan, %zu scans with "
+        "too few corners)\n",
+        (std::filesystem::path(o.output) / "landmarks.txt").string().c_str(), cells.size(),
+        lm.scans, lm.corners_per_scan, lm.without_corners);
+  }
+  return 0;
+}
 
 }  // namespace
 
@@ -60,13 +130,17 @@ void registerMap(CLI::App& app, CommandRegistry& registry) {
       sub->add_option("--resolution", o->params.resolution,
                       "Map resolution, m/cell (OctoMap: default the tree's resolution)")
           ->capture_default_str()
-          ->check(CLI::PositiveNumber);
+          ->check(positiveNumber());
   sub->add_option("--max-range", o->params.max_range, "Readings longer than this (m) are not used")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber)
+      ->check(positiveNumber())
       ->excludes(octomap);
-  sub->add_option("--z-min", o->z_min, "Bottom of the OctoMap height band, m")->needs(octomap);
-  sub->add_option("--z-max", o->z_max, "Top of the OctoMap height band, m")->needs(octomap);
+  sub->add_option("--z-min", o->z_min, "Bottom of the OctoMap height band, m")
+      ->check(finiteNumber())
+      ->needs(octomap);
+  sub->add_option("--z-max", o->z_max, "Top of the OctoMap height band, m")
+      ->check(finiteNumber())
+      ->needs(octomap);
   sub->add_option("--config", o->config, "YAML parameters; its viewcells: section is used")
       ->check(CLI::ExistingFile)
       ->excludes(octomap);
@@ -75,49 +149,9 @@ void registerMap(CLI::App& app, CommandRegistry& registry) {
   sub->add_option("--output", o->output, "Directory for map.yaml, map.pgm (and landmarks.txt)")
       ->required();
   registry.add(sub, [o, resolution] {
-    const std::filesystem::path yaml = std::filesystem::path(o->output) / "map.yaml";
-    if (!o->octomap.empty()) {
-      if (!o->z_min || !o->z_max) throw ConfigError("--octomap needs --z-min and --z-max");
-      const double cell = resolution->count() > 0 ? o->params.resolution : 0.0;
-      const OccupancyGrid map = loadOctomapSlice(o->octomap, {*o->z_min, *o->z_max, cell});
-      std::filesystem::create_directories(o->output);
-      saveRosMap(map, yaml);
-      const GridGeometry& g = map.geometry();
-      std::printf("map %s: %d x %d cells at %.3f m, slice [%g, %g] m of %s\n",
-                  yaml.string().c_str(), g.width, g.height, g.resolution, *o->z_min, *o->z_max,
-                  o->octomap.c_str());
-      return 0;
-    }
-    if (o->log.empty()) throw ConfigError("give --log (with --poses) or --octomap");
-    LocalizationConfig config;
-    if (!o->config.empty()) applyConfigYaml(o->config, config);
-    LogMappingReport report;
-    const std::vector<PosedScan> scans =
-        posedScansFromLog(o->log, parseMappingPoseSource(o->poses), &report);
-    const OccupancyGrid map = buildOccupancyMap(scans, o->params);
-    std::filesystem::create_directories(o->output);
-    saveRosMap(map, yaml);
-    const GridGeometry& g = map.geometry();
-    std::printf("map %s: %d x %d cells at %.3f m from %zu scans", yaml.string().c_str(), g.width,
-                g.height, g.resolution, report.scans_used);
-    if (report.scans_skipped > 0)
-      std::printf(" (%zu without a pose skipped)", report.scans_skipped);
-    std::printf("\n");
-    if (o->landmarks) {
-      LandmarkMappingReport lm;
-      const std::vector<StoredViewCell> cells =
-          viewCellsFromScans(scans, config.posecell.viewcells, &lm);
-      const std::filesystem::path file = std::filesystem::path(o->output) / "landmarks.txt";
-      writeLandmarksFile(file, cells,
-                         "bioloc map: view cells of the mapping pass over " +
-                             std::filesystem::path(o->log).filename().string() + " (--poses " +
-                             std::filesystem::path(o->poses).filename().string() + ")");
-      std::printf(
-          "landmarks %s: %zu view cells from %zu scans (%.1f corners per scan, %zu scans with "
-          "too few corners)\n",
-          file.string().c_str(), cells.size(), lm.scans, lm.corners_per_scan, lm.without_corners);
-    }
-    return 0;
+    checkFiles(*o);
+    if (!o->octomap.empty()) return sliceOctomap(*o, resolution->count() > 0);
+    return mapFromLog(*o);
   });
 }
 

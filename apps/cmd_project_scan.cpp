@@ -13,7 +13,10 @@
 #include "bioloc/frontend/cloud_scan_csv.hpp"
 #include "bioloc/frontend/cloud_sequence.hpp"
 #include "bioloc/frontend/cloud_sequence_log.hpp"
+#include "command_files.hpp"
 #include "command_registry.hpp"
+#include "option_checks.hpp"
+#include "progress_line.hpp"
 
 namespace bioloc::cli {
 namespace {
@@ -61,12 +64,13 @@ int projectSequence(const ProjectScanOptions& o) {
   const Trajectory odometry = readOdometry(o.odometry);
   std::function<void(std::size_t, std::size_t)> progress;
   if (!o.quiet) {
-    progress = [](std::size_t done, std::size_t total) {
-      std::fprintf(stderr, "\r  %zu / %zu clouds   ", done, total);
+    auto line = std::make_shared<ProgressLine>();
+    progress = [line](std::size_t done, std::size_t total) {
+      line->show("  %zu / %zu clouds", done, total);
     };
   }
   const CloudLogReport r = writeCloudSequenceLog(frames, odometry, o.params, o.output, progress);
-  if (!o.quiet) std::fputc('\n', stderr);
+  progress = nullptr;  // ends the progress line
   std::printf("log %s: %zu of %zu clouds projected", o.output.c_str(), r.written, r.clouds);
   if (r.without_odometry > 0) {
     std::printf(" (%zu outside the odometry's time span skipped)", r.without_odometry);
@@ -102,28 +106,38 @@ void registerProjectScan(CLI::App& app, CommandRegistry& registry) {
       ->check(CLI::ExistingPath);
   sub->add_option("--output", o->output, "Scan CSV (one cloud) or CARMEN log (a folder)")
       ->required();
-  sub->add_option("--z-min", o->params.z_min, "Lowest point kept, m (robot frame)")->required();
-  sub->add_option("--z-max", o->params.z_max, "Highest point kept, m (robot frame)")->required();
+  sub->add_option("--z-min", o->params.z_min, "Lowest point kept, m (robot frame)")
+      ->required()
+      ->check(finiteNumber());
+  sub->add_option("--z-max", o->params.z_max, "Highest point kept, m (robot frame)")
+      ->required()
+      ->check(finiteNumber());
   sub->add_option("--beams", o->params.binning.beams, "Beams of the planar scan")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 100000));
   sub->add_option("--angle-min", o->params.binning.angle_min,
                   "Lower edge of the first beam's bin, rad (>= -pi)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finiteNumber());
   sub->add_option("--angle-max", o->params.binning.angle_max,
                   "Upper edge of the last beam's bin, rad (<= pi)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finiteNumber());
   sub->add_option("--range-min", o->params.binning.range_min, "Nearer points are dropped, m")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finiteNumber());
   sub->add_option("--range-max", o->params.binning.range_max,
                   "Points this far or farther are dropped, m")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finiteNumber());
   sub->add_option("--mount", o->mount,
                   "Sensor pose in the robot frame X,Y,Z,ROLL,PITCH,YAW (m, rad)")
+      ->check(finiteNumber())
       ->delimiter(',')
       ->expected(6);
   sub->add_option("--voxel", o->params.voxel_size, "VoxelGrid leaf size, m (0: off)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finiteNumber());
   sub->add_flag("--ground", o->params.ground.enabled,
                 "Remove the ground plane (RANSAC) before the height band");
   sub->add_option("--odometry", o->odometry, "Odometry of a folder of clouds (TUM or CARMEN)")
@@ -136,6 +150,16 @@ void registerProjectScan(CLI::App& app, CommandRegistry& registry) {
       o->params.mount = {o->mount[0], o->mount[1], o->mount[2],
                          o->mount[3], o->mount[4], o->mount[5]};
     }
+    CommandFiles files;
+    if (fs::is_directory(o->input)) {
+      files.inputDirectory(o->input);
+      files.inputDirectory(fs::path(o->input) / "velodyne");
+    } else {
+      files.input(o->input);
+    }
+    files.input(o->odometry);
+    files.output(o->output);
+    files.output(o->points);
     return fs::is_directory(o->input) ? projectSequence(*o) : projectOne(*o);
   });
 }

@@ -11,7 +11,10 @@
 
 #include "bioloc/core/error.hpp"
 #include "bioloc/frontend/sim/case_simulator.hpp"
+#include "command_files.hpp"
 #include "command_registry.hpp"
+#include "option_checks.hpp"
+#include "progress_line.hpp"
 
 namespace bioloc::cli {
 namespace {
@@ -35,21 +38,6 @@ struct SimulateOptions {
   bool force = false;
   bool quiet = false;
 };
-
-// CLI11 reads "-3" into an unsigned seed as 2^64 - 3 and saturates values above 2^64 - 1, so
-// the text is checked before it converts.
-CLI::Validator wholeNumber() {
-  return CLI::Validator(
-      [](std::string& text) {
-        const std::string max = "18446744073709551615";
-        const bool digits =
-            !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
-        const bool fits = text.size() < max.size() || (text.size() == max.size() && text <= max);
-        return digits && fits ? std::string()
-                              : "seed must be a whole number in [0, 2^64 - 1], got '" + text + "'";
-      },
-      "UINT");
-}
 
 sim::SimConfig toConfig(const SimulateOptions& o) {
   sim::SimConfig c;
@@ -113,46 +101,47 @@ void registerSimulate(CLI::App& app, CommandRegistry& registry) {
       ->check(CLI::IsMember({"tracking", "global", "kidnap"}))
       ->capture_default_str();
   sub->add_option("--seed", o->seed, "Varies the world's layout and the whole run")
-      ->check(wholeNumber())
+      ->check(seedNumber())
       ->capture_default_str();
   sub->add_option("--run-seed", o->run_seed,
                   "Varies the route and noise but keeps the world of --seed (a second run "
                   "through the same building, e.g. to map view cells)")
-      ->check(wholeNumber());
+      ->check(seedNumber());
   sub->add_option("--output,-o", o->output, "Case directory to write (created if missing)")
       ->required();
   sub->add_option("--duration", o->duration, "Seconds to simulate, up to 3600")
-      ->check(CLI::Range(1e-3, 3600.0))
+      ->check(numberIn(1e-3, 3600.0))
       ->capture_default_str();
   sub->add_option("--beams", o->beams, "LiDAR beams per scan")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   sub->add_option("--fov", o->fov_deg, "LiDAR field of view, degrees, centred ahead")
-      ->check(CLI::Range(1e-3, 360.0))
+      ->check(numberIn(1e-3, 360.0))
       ->capture_default_str();
   sub->add_option("--rate", o->rate, "LiDAR scans per second")
-      ->check(CLI::Range(1e-3, 1000.0))
+      ->check(numberIn(1e-3, 1000.0))
       ->capture_default_str();
   sub->add_option("--range-max", o->range_max, "LiDAR maximum range, m")
-      ->check(CLI::Range(0.1, 1000.0))
+      ->check(numberIn(0.1, 1000.0))
       ->capture_default_str();
   sub->add_option("--range-noise", o->range_noise, "Std. dev. of the Gaussian range noise, m")
-      ->check(CLI::Range(0.0, 10.0))
+      ->check(numberIn(0.0, 10.0))
       ->capture_default_str();
   sub->add_option("--dropout", o->dropout, "Probability that a beam returns nothing")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(numberIn(0.0, 1.0))
       ->capture_default_str();
   sub->add_option("--odom-rate", o->odom_rate, "Odometry samples per second")
-      ->check(CLI::Range(1e-3, 1000.0))
+      ->check(numberIn(1e-3, 1000.0))
       ->capture_default_str();
   sub->add_option("--odom-alpha", o->odom_alpha,
                   "Odometry motion-model noise a1,a2,a3,a4 (variance factors, as ROS AMCL)")
       ->delimiter(',')
       ->expected(4)
-      ->check(CLI::Range(0.0, 100.0))
+      ->check(numberIn(0.0, 100.0))
       ->capture_default_str();
   sub->add_option("--sensor-offset", o->sensor_offset,
                   "LiDAR pose on the robot: x,y in m and yaw in degrees")
+      ->check(finiteNumber())
       ->delimiter(',')
       ->expected(3)
       ->capture_default_str();
@@ -160,17 +149,19 @@ void registerSimulate(CLI::App& app, CommandRegistry& registry) {
   sub->add_flag("--quiet,-q", o->quiet, "No progress line on stderr");
 
   registry.add(sub, [o] {
+    CommandFiles files;
+    files.outputDirectory(o->output);
     const sim::SimConfig config = toConfig(*o);
     sim::SimOutputOptions output;
     output.force = o->force;
     if (!o->quiet) {
-      output.progress = [](double done, double total) {
-        std::fprintf(stderr, "\rsimulating %.0f / %.0f s", done, total);
-        if (done >= total) std::fprintf(stderr, "\n");
-        std::fflush(stderr);
+      auto line = std::make_shared<ProgressLine>();
+      output.progress = [line](double done, double total) {
+        line->show("simulating %.0f / %.0f s", done, total);
       };
     }
     const sim::SimSummary summary = sim::simulateCase(config, o->output, output);
+    output.progress = nullptr;  // ends the progress line
     printSummary(*o, config, summary);
     return 0;
   });

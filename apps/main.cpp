@@ -6,6 +6,7 @@
 #include <new>
 
 #include "bioloc/core/error.hpp"
+#include "bioloc/io/signal_cleanup.hpp"
 #include "command_registry.hpp"
 
 int main(int argc, char** argv) {
@@ -26,10 +27,18 @@ int main(int argc, char** argv) {
   bioloc::cli::registerConvert(app, registry);
   bioloc::cli::registerProjectScan(app, registry);
 
+  // Exit codes (docs/ROBUSTNESS.md): 0 ok, 1 runtime failure, 2 bad input or usage,
+  // 3 resource limit; SIGINT/SIGTERM/SIGHUP remove bioloc's temp files, then end the
+  // process as the signal would have.
+  bioloc::io::installSignalCleanup();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are "errors" that exit 0; every real one is a usage error,
+    // reported on one line like every other error.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::fprintf(stderr, "bioloc: error: %s (see --help)\n", e.what());
+    return 2;
   }
   try {
     for (const auto& [sub, run] : registry.commands()) {
@@ -41,6 +50,15 @@ int main(int argc, char** argv) {
   } catch (const bioloc::ConfigError& e) {
     std::fprintf(stderr, "bioloc: invalid configuration: %s\n", e.what());
     return 2;
+  } catch (const bioloc::OutputPathError& e) {
+    std::fprintf(stderr, "bioloc: error: output %s\n", e.what());
+    return 2;
+  } catch (const bioloc::WriteError& e) {
+    std::fprintf(stderr, "bioloc: error: writing %s\n", e.what());
+    return 1;
+  } catch (const bioloc::ResourceLimitError& e) {
+    std::fprintf(stderr, "bioloc: error: resource limit: %s\n", e.what());
+    return 3;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "bioloc: error: out of memory\n");
     return 3;

@@ -16,7 +16,12 @@ import json
 import os
 import sys
 
-import matplotlib
+try:
+    import matplotlib
+except ImportError:
+    # bioloc compare reads exit code 3 as "matplotlib is missing".
+    print("plot_compare.py: needs matplotlib (Debian: python3-matplotlib)", file=sys.stderr)
+    sys.exit(3)
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402

@@ -22,7 +22,7 @@ jobs=$(nproc)
 
 # Every library suite; test_sim and test_apps (the simulator and the CLI end to end) add
 # build time but no code paths the library suites do not reach.
-asan_suites=(test_core test_posecell test_mcl test_viewcells test_maps test_frontend
+asan_suites=(test_core test_posecell test_mcl test_viewcells test_maps test_io test_frontend
   test_landmarks test_robustness)
 
 run_asan() {

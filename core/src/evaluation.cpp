@@ -35,9 +35,26 @@ std::vector<PoseError> associate(const Trajectory& estimate, const Trajectory& t
   return errors;
 }
 
+std::vector<double> uncoveredTruthStamps(const Trajectory& estimate, const Trajectory& truth,
+                                         double tolerance) {
+  std::vector<double> uncovered;
+  std::size_t j = 0;  // the nearest estimate index only moves forward
+  for (const StampedPose& t : truth) {
+    while (j + 1 < estimate.size() &&
+           std::abs(estimate[j + 1].stamp - t.stamp) <= std::abs(estimate[j].stamp - t.stamp)) {
+      ++j;
+    }
+    if (estimate.empty() || std::abs(estimate[j].stamp - t.stamp) > tolerance) {
+      uncovered.push_back(t.stamp);
+    }
+  }
+  return uncovered;
+}
+
 ErrorStatistics summarize(const std::vector<PoseError>& errors, std::size_t begin, std::size_t end,
-                          double error_threshold) {
+                          double error_threshold, std::size_t missing) {
   ErrorStatistics s;
+  s.missing = missing;
   end = std::min(end, errors.size());
   if (begin >= end) return s;
   double sq = 0.0;
@@ -59,18 +76,36 @@ ErrorStatistics summarize(const std::vector<PoseError>& errors, std::size_t begi
   s.mean_dist /= n;
   s.mean_abs_dyaw /= n;
   s.rmse_dist = std::sqrt(sq / n);
-  s.frac_below_thr = static_cast<double>(below) / n;
+  s.frac_below_thr = static_cast<double>(below) / (n + static_cast<double>(missing));
   return s;
 }
 
+namespace {
+
+// Whether a gap stamp lies strictly between two consecutive errors' stamps.
+bool gapBetween(const std::vector<double>& gaps, double from, double to) {
+  const auto it = std::upper_bound(gaps.begin(), gaps.end(), from);
+  return it != gaps.end() && *it < to;
+}
+
+// How many gap stamps lie at or after `stamp`.
+std::size_t gapsFrom(const std::vector<double>& gaps, double stamp) {
+  return static_cast<std::size_t>(gaps.end() - std::lower_bound(gaps.begin(), gaps.end(), stamp));
+}
+
+}  // namespace
+
 SettleResult findSettle(const std::vector<PoseError>& errors, std::size_t begin, std::size_t end,
-                        double error_threshold, double hold_time) {
+                        double error_threshold, double hold_time, const std::vector<double>& gaps) {
   end = std::min(end, errors.size());
   std::size_t run_start = end;  // first index of the current below-threshold run
   for (std::size_t i = begin; i < end; ++i) {
     if (errors[i].dist >= error_threshold) {
       run_start = end;
       continue;
+    }
+    if (run_start != end && gapBetween(gaps, errors[i - 1].stamp, errors[i].stamp)) {
+      run_start = end;  // nothing was estimated in between: the stretch starts again here
     }
     if (run_start == end) run_start = i;
     if (errors[i].stamp - errors[run_start].stamp >= hold_time) {
@@ -85,9 +120,14 @@ EvaluationReport evaluate(const Trajectory& estimate, const Trajectory& truth,
                           const EvaluationParams& params) {
   EvaluationReport r;
   r.errors = associate(estimate, truth, params.association_tolerance, &r.unmatched);
+  const std::vector<double> gaps =
+      uncoveredTruthStamps(estimate, truth, params.association_tolerance);
+  r.missing_groundtruth = gaps.size();
+  r.coverage = truth.empty() ? 0.0
+                             : static_cast<double>(truth.size() - gaps.size()) /
+                                   static_cast<double>(truth.size());
   const std::size_t n = r.errors.size();
-  r.whole_run = summarize(r.errors, 0, n, params.error_threshold);
-  if (n == 0) return r;
+  r.whole_run = summarize(r.errors, 0, n, params.error_threshold, gaps.size());
 
   const auto indexAfter = [&](double stamp) {
     return static_cast<std::size_t>(
@@ -101,7 +141,7 @@ EvaluationReport evaluate(const Trajectory& estimate, const Trajectory& truth,
   std::sort(kidnaps.begin(), kidnaps.end());
   const std::size_t first_kidnap = kidnaps.empty() ? n : indexAfter(kidnaps.front());
   const SettleResult settle =
-      findSettle(r.errors, 0, first_kidnap, params.error_threshold, params.hold_time);
+      findSettle(r.errors, 0, first_kidnap, params.error_threshold, params.hold_time, gaps);
   r.converged = settle.settled;
   if (settle.settled) {
     r.time_to_converge = settle.settle_stamp - r.errors.front().stamp;
@@ -109,14 +149,16 @@ EvaluationReport evaluate(const Trajectory& estimate, const Trajectory& truth,
         std::lower_bound(r.errors.begin(), r.errors.end(), settle.settle_stamp,
                          [](const PoseError& e, double s) { return e.stamp < s; }) -
         r.errors.begin());
-    r.after_convergence = summarize(r.errors, from, n, params.error_threshold);
+    r.after_convergence =
+        summarize(r.errors, from, n, params.error_threshold, gapsFrom(gaps, settle.settle_stamp));
   }
 
   for (std::size_t k = 0; k < kidnaps.size(); ++k) {
     const std::size_t begin = indexAfter(kidnaps[k]);
     const std::size_t end = k + 1 < kidnaps.size() ? indexAfter(kidnaps[k + 1]) : n;
+    // An empty window (no estimate after the kidnap) settles nowhere: not recovered.
     const SettleResult rec =
-        findSettle(r.errors, begin, end, params.error_threshold, params.hold_time);
+        findSettle(r.errors, begin, end, params.error_threshold, params.hold_time, gaps);
     KidnapRecovery kr;
     kr.stamp = kidnaps[k];
     kr.recovered = rec.settled;

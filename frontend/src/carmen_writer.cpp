@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "atomic_file.hpp"
+#include "bioloc/io/output_file.hpp"
 #include "carmen_fields.hpp"
 #include "carmen_line_parser.hpp"
 #include "text_fields.hpp"
@@ -114,7 +114,7 @@ class LineBuilder {
 struct LogWriter::Impl {
   explicit Impl(const std::filesystem::path& path) : file(path) {}
 
-  bioloc::detail::AtomicFile file;
+  bioloc::io::OutputFile file;
   // What a reader will take as range_max for the FLASER/RLASER lines written next.
   double front_range_max = detail::kDefaultFlaserRangeMax;
   double rear_range_max = detail::kDefaultFlaserRangeMax;

@@ -6,8 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
 #include "bioloc/core/error.hpp"
+#include "bioloc/io/output_file.hpp"
 
 namespace bioloc {
 
@@ -160,12 +160,18 @@ void writeCaseMeta(const std::filesystem::path& meta_json, const CaseMeta& meta)
     fail("kidnap times must be in non-decreasing order");
   }
   root[kKidnapsKey] = meta.kidnaps;
-  detail::AtomicFile file(meta_json);
+  io::OutputFile file(meta_json);
   file.write(root.dump(2) + "\n");
   file.commit();
 }
 
 std::filesystem::path CaseDirectory::mapYaml() const { return root / "map.yaml"; }
+io::DirectoryLayout caseDirectoryLayout() {
+  return {{"map.yaml", "map.pgm", "run.log", "run.log.gz", "groundtruth.tum", "meta.json",
+           "landmarks.txt"},
+          {}};
+}
+
 std::filesystem::path CaseDirectory::runLog() const {
   // Large real logs are bundled gzip-compressed; the plain name wins when both exist.
   const std::filesystem::path plain = root / "run.log";

@@ -11,6 +11,7 @@
 
 #include "bioloc/core/error.hpp"
 #include "bioloc/frontend/cloud_scan_log.hpp"
+#include "bioloc/io/output_file.hpp"
 
 namespace bioloc {
 namespace {
@@ -71,9 +72,27 @@ void writeKittiBin(const std::filesystem::path& path, const Cloud3D& cloud) {
     appendLittleEndian(bytes, p.z());
     appendLittleEndian(bytes, 0.0f);
   }
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+  io::writeFileAtomically(path, bytes);
+}
+
+void writePcd(const std::filesystem::path& path, const Cloud3D& cloud) {
+  if (cloud.empty()) {
+    // Kept from the PCL writer, which refuses a cloud without points: callers rely on it.
+    throw std::invalid_argument(path.string() + ": cannot write an empty cloud");
+  }
+  // Binary PCD v0.7, as PCL's savePCDFileBinary writes an XYZ cloud.
+  const std::string n = std::to_string(cloud.size());
+  std::string bytes =
+      "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\n"
+      "TYPE F F F\nCOUNT 1 1 1\nWIDTH " +
+      n + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + n + "\nDATA binary\n";
+  bytes.reserve(bytes.size() + cloud.size() * 12);
+  for (const Eigen::Vector3f& p : cloud) {
+    appendLittleEndian(bytes, p.x());
+    appendLittleEndian(bytes, p.y());
+    appendLittleEndian(bytes, p.z());
+  }
+  io::writeFileAtomically(path, bytes);
 }
 
 Cloud3D readCloud(const std::filesystem::path& path) {

@@ -3,13 +3,13 @@
 #include <cmath>
 #include <string>
 
-#include "atomic_file.hpp"
+#include "bioloc/io/output_file.hpp"
 #include "text_fields.hpp"
 
 namespace bioloc {
 
 void writeScanCsv(const std::filesystem::path& path, const LaserScan& scan) {
-  detail::AtomicFile file(path);
+  io::OutputFile file(path);
   file.write("beam,angle,range,x,y\n");
   std::string row;
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
@@ -29,7 +29,7 @@ void writeScanCsv(const std::filesystem::path& path, const LaserScan& scan) {
 }
 
 void writeCloudCsv(const std::filesystem::path& path, const Cloud3D& cloud) {
-  detail::AtomicFile file(path);
+  io::OutputFile file(path);
   file.write("x,y,z\n");
   std::string row;
   for (const Eigen::Vector3f& p : cloud) {

@@ -1,7 +1,6 @@
 #include "bioloc/frontend/comparison_study.hpp"
 
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "bioloc/core/error.hpp"
@@ -9,6 +8,7 @@
 #include "bioloc/frontend/evaluation_json.hpp"
 #include "bioloc/frontend/tum_io.hpp"
 #include "bioloc/frontend/view_cell_events.hpp"
+#include "bioloc/io/output_file.hpp"
 #include "bioloc/maps/ros_map_io.hpp"
 
 namespace bioloc {
@@ -17,15 +17,15 @@ namespace {
 namespace fs = std::filesystem;
 
 void writeErrorsCsv(const fs::path& path, const std::vector<PoseError>& errors) {
-  std::ofstream out(path);
-  out << "stamp,dx,dy,dyaw,dist\n";
+  io::OutputFile out(path);
+  out.write("stamp,dx,dy,dyaw,dist\n");
   char line[160];
   for (const PoseError& e : errors) {
     std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%.6f,%.6f\n", e.stamp, e.dx, e.dy, e.dyaw,
                   e.dist);
-    out << line;
+    out.write(line);
   }
-  if (!out) throw InputError(path.string(), "cannot write");
+  out.commit();
 }
 
 nlohmann::json costToJson(const LocalizationRunResult& c) {
@@ -46,6 +46,12 @@ nlohmann::json costToJson(const LocalizationRunResult& c) {
 
 }  // namespace
 
+io::DirectoryLayout comparisonOutputLayout() {
+  return {{"results.json", "results.csv", "trajectories.png", "errors.png", "convergence.png",
+           "kidnap.png"},
+          {"*-run*.tum", "*-run*-errors.csv", "*-run*-events.csv"}};
+}
+
 std::vector<MethodRun> runComparison(const fs::path& case_dir, const fs::path& out_dir,
                                      const ComparisonOptions& options) {
   if (options.runs < 1) throw ConfigError("--runs must be at least 1");
@@ -53,7 +59,6 @@ std::vector<MethodRun> runComparison(const fs::path& case_dir, const fs::path& o
   const CaseMeta meta = readCaseMeta(dir.meta());
   const Trajectory truth = readTum(dir.groundTruth());
   const OccupancyGrid map = loadRosMap(dir.mapYaml());
-  fs::create_directories(out_dir);
 
   std::vector<MethodRun> runs;
   for (const std::string& method : options.methods) {
@@ -61,6 +66,7 @@ std::vector<MethodRun> runComparison(const fs::path& case_dir, const fs::path& o
       LocalizationRunOptions run;
       run.method = parseLocalizationMethod(method);
       run.config = options.config;
+      run.laser = options.laser;
       const std::uint64_t seed = options.first_seed + static_cast<std::uint64_t>(r);
       run.config.mcl.seed = seed;
       run.config.posecell.network.seed = seed;
@@ -159,15 +165,14 @@ void writeComparisonJson(const fs::path& path, const fs::path& case_dir,
                             {"first_seed", options.first_seed},
                             {"global", options.global},
                             {"methods", methods}};
-  std::ofstream out(path);
-  out << j.dump(2) << '\n';
-  if (!out) throw InputError(path.string(), "cannot write");
+  io::writeFileAtomically(path, j.dump(2) + '\n');
 }
 
 void writeComparisonCsv(const fs::path& path, const std::vector<MethodRun>& runs) {
-  std::ofstream out(path);
-  out << "method,run,seed,n,mean_abs_dx,mean_abs_dy,mean_dist,rmse_dist,mean_abs_dyaw_rad,"
-         "max_dist,frac_below_thr,converged,time_to_converge_s,ms_per_update,scans_per_s\n";
+  io::OutputFile out(path);
+  out.write(
+      "method,run,seed,n,mean_abs_dx,mean_abs_dy,mean_dist,rmse_dist,mean_abs_dyaw_rad,"
+      "max_dist,frac_below_thr,converged,time_to_converge_s,ms_per_update,scans_per_s\n");
   char line[512];
   for (const MethodRun& r : runs) {
     const ErrorStatistics& s = r.report.whole_run;
@@ -180,9 +185,9 @@ void writeComparisonCsv(const fs::path& path, const std::vector<MethodRun>& runs
         r.report.time_to_converge ? std::to_string(*r.report.time_to_converge).c_str() : "",
         r.cost.updates > 0 ? 1e3 * r.cost.update_seconds / updates : 0.0,
         r.cost.wall_seconds > 0 ? static_cast<double>(r.cost.scans) / r.cost.wall_seconds : 0.0);
-    out << line;
+    out.write(line);
   }
-  if (!out) throw InputError(path.string(), "cannot write");
+  out.commit();
 }
 
 }  // namespace bioloc

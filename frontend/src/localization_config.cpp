@@ -6,11 +6,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <map>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <type_traits>
+#include <utility>
 
 #include "bioloc/core/error.hpp"
+#include "bioloc/core/parameter_range.hpp"
 
 namespace bioloc {
 namespace {
@@ -138,17 +142,49 @@ std::string formatDouble(double v) {
   return buf;
 }
 
+std::size_t lineOf(const YAML::Node& node) {
+  return static_cast<std::size_t>(node.Mark().line + 1);
+}
+
+// Where each `section.key` of a parameter file was set, to point a range error at its line.
+using KeyLines = std::map<std::string, std::size_t>;
+
+// yaml-cpp keeps every entry of a mapping but node[key] finds only the first, so a key
+// given twice would silently ignore the second value: reject it where it is repeated.
+void rejectDuplicateKeys(const std::string& file, const YAML::Node& map, const std::string& noun,
+                         const std::string& where) {
+  std::map<std::string, std::size_t> first_line;
+  for (const auto& kv : map) {
+    if (!kv.first.IsScalar()) continue;  // reported by the caller with its own wording
+    const std::string key = kv.first.Scalar();
+    const auto [it, inserted] = first_line.emplace(key, lineOf(kv.first));
+    if (!inserted) {
+      throw InputError(file, lineOf(kv.first),
+                       "duplicate " + noun + " '" + key + "'" + where + " (first given at line " +
+                           std::to_string(it->second) + ")");
+    }
+  }
+}
+
 class YamlFieldReader {
  public:
-  YamlFieldReader(const std::string& file, const YAML::Node& section)
-      : file_(file), section_(section) {}
+  YamlFieldReader(const std::string& file, const YAML::Node& section, std::string section_name,
+                  KeyLines& key_lines)
+      : file_(file),
+        section_(section),
+        section_name_(std::move(section_name)),
+        key_lines_(key_lines) {
+    checkKeys();
+  }
 
   template <typename T>
   void operator()(const char* name, T& field) {
     const YAML::Node node = section_[name];
     seen_.insert(name);
     if (!node) return;
-    const std::size_t line = static_cast<std::size_t>(node.Mark().line + 1);
+    const std::size_t line = lineOf(node);
+    const std::string key = section_name_ + "." + name;
+    key_lines_[key] = line;
     try {
       if constexpr (std::is_enum_v<T>) {
         const std::string text = node.as<std::string>();
@@ -160,45 +196,68 @@ class YamlFieldReader {
         }
         std::string options;
         for (const EnumName& e : enumNames<T>()) options += std::string(" ") + e.name;
-        throw InputError(file_, line,
-                         std::string(name) + ": '" + text + "' is not one of" + options);
+        throw InputError(file_, line, key + ": '" + text + "' is not one of" + options);
       } else if constexpr (std::is_same_v<T, bool>) {
         field = node.as<bool>();
       } else if constexpr (std::is_floating_point_v<T>) {
         const double v = node.as<double>();
-        if (!std::isfinite(v)) throw InputError(file_, line, std::string(name) + " must be finite");
+        if (!std::isfinite(v)) throw InputError(file_, line, key + " must be finite");
         field = v;
       } else {
-        const long long v = node.as<long long>();
-        if (v < 0 && std::is_unsigned_v<T>) {
-          throw InputError(file_, line, std::string(name) + " cannot be negative");
-        }
-        field = static_cast<T>(v);
+        field = integer<T>(node, key, line);
       }
     } catch (const YAML::Exception&) {
-      throw InputError(file_, line, std::string(name) + ": wrong type for this parameter");
+      throw InputError(file_, line, key + ": wrong type for this parameter");
     }
   }
 
-  void rejectUnknownKeys(const char* section_name) const {
+  void rejectUnknownKeys() const {
     for (const auto& kv : section_) {
-      if (!kv.first.IsScalar()) {
-        throw InputError(
-            file_, static_cast<std::size_t>(kv.first.Mark().line + 1),
-            std::string("a parameter name must be plain text, in section ") + section_name);
-      }
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = kv.first.Scalar();
       if (!seen_.count(key)) {
-        throw InputError(file_, static_cast<std::size_t>(kv.first.Mark().line + 1),
-                         std::string("unknown parameter '") + key + "' in section " + section_name +
+        throw InputError(file_, lineOf(kv.first),
+                         "unknown parameter '" + key + "' in section " + section_name_ +
                              " (see docs/PARAMETERS.md)");
       }
     }
   }
 
  private:
+  void checkKeys() const {
+    for (const auto& kv : section_) {
+      if (!kv.first.IsScalar()) {
+        throw InputError(file_, lineOf(kv.first),
+                         "a parameter name must be plain text, in section " + section_name_);
+      }
+    }
+    rejectDuplicateKeys(file_, section_, "parameter", " in section " + section_name_);
+  }
+
+  // Read wide and checked against T's own limits: a plain cast would wrap 4294967301 to 5.
+  template <typename T>
+  T integer(const YAML::Node& node, const std::string& key, std::size_t line) const {
+    if constexpr (std::is_unsigned_v<T>) {
+      if (!node.Scalar().empty() && node.Scalar().front() == '-') {
+        throw InputError(file_, line, key + " cannot be negative");
+      }
+      const auto v = node.as<unsigned long long>();
+      if (v > std::numeric_limits<T>::max()) {
+        throw InputError(file_, line, key + " = " + node.Scalar() + " is too large");
+      }
+      return static_cast<T>(v);
+    } else {
+      const long long v = node.as<long long>();
+      if (v < std::numeric_limits<T>::min() || v > std::numeric_limits<T>::max()) {
+        throw InputError(file_, line, key + " = " + node.Scalar() + " is out of range");
+      }
+      return static_cast<T>(v);
+    }
+  }
+
   std::string file_;
   YAML::Node section_;
+  std::string section_name_;
+  KeyLines& key_lines_;
   std::set<std::string> seen_;
 };
 
@@ -240,6 +299,43 @@ LocalizationConfig localizationPreset(const std::string& name) {
   return c;
 }
 
+namespace {
+
+// The pose-cell keys that live outside PoseCellParams: the likelihood field and the gate.
+constexpr ParameterRange kFieldSigma{0.0, 10.0, true};
+constexpr ParameterRange kFieldMaxDistance{0.0, 100.0, true};
+constexpr ParameterRange kUpdateMinD{0.0, 100.0};
+constexpr ParameterRange kUpdateMinA{0.0, 2.0 * std::numbers::pi};
+
+void readSection(const std::string& file, const std::string& section, const YAML::Node& node,
+                 LocalizationConfig& config, KeyLines& key_lines) {
+  YamlFieldReader reader(file, node, section, key_lines);
+  if (section == "posecell") {
+    forEachPoseCellField(config.posecell, reader);
+  } else if (section == "viewcells") {
+    forEachViewCellField(config.posecell.viewcells, reader);
+  } else {
+    forEachMclField(config.mcl, reader);
+  }
+  reader.rejectUnknownKeys();
+}
+
+}  // namespace
+
+void validate(const PoseCellSetup& setup) {
+  validate(setup.network);
+  requireInRange("posecell.field_sigma", setup.field.sigma, kFieldSigma, "m");
+  requireInRange("posecell.field_max_distance", setup.field.max_distance, kFieldMaxDistance, "m");
+  requireInRange("posecell.update_min_d", setup.gate.min_distance, kUpdateMinD, "m");
+  requireInRange("posecell.update_min_a", setup.gate.min_angle, kUpdateMinA, "rad");
+  validate(setup.viewcells);
+}
+
+void validate(const LocalizationConfig& config) {
+  validate(config.posecell);
+  validateMclParams(config.mcl);
+}
+
 void applyConfigYaml(const std::filesystem::path& path, LocalizationConfig& config) {
   const std::string file = path.string();
   YAML::Node root;
@@ -252,39 +348,31 @@ void applyConfigYaml(const std::filesystem::path& path, LocalizationConfig& conf
   }
   if (root.IsNull()) return;  // an empty file changes nothing
   if (!root.IsMap()) throw InputError(file, 1, "expected a map with sections posecell: and mcl:");
+  KeyLines key_lines;
   for (const auto& kv : root) {
-    const std::size_t line = static_cast<std::size_t>(kv.first.Mark().line + 1);
+    const std::size_t line = lineOf(kv.first);
     if (!kv.first.IsScalar()) throw InputError(file, line, "a section name must be plain text");
     const std::string section = kv.first.as<std::string>();
-    if (!kv.second.IsMap() && !kv.second.IsNull()) {
-      throw InputError(file, line, "section " + section + " must be a map of parameters");
-    }
-    if (section == "posecell") {
-      YamlFieldReader reader(file, kv.second);
-      forEachPoseCellField(config.posecell, reader);
-      reader.rejectUnknownKeys("posecell");
-    } else if (section == "viewcells") {
-      YamlFieldReader reader(file, kv.second);
-      forEachViewCellField(config.posecell.viewcells, reader);
-      reader.rejectUnknownKeys("viewcells");
-    } else if (section == "mcl") {
-      YamlFieldReader reader(file, kv.second);
-      forEachMclField(config.mcl, reader);
-      reader.rejectUnknownKeys("mcl");
-    } else {
+    if (section != "posecell" && section != "viewcells" && section != "mcl") {
       throw InputError(file, line,
                        "unknown section '" + section + "' (expected posecell, viewcells or mcl)");
     }
+    if (!kv.second.IsMap() && !kv.second.IsNull()) {
+      throw InputError(file, line, "section " + section + " must be a map of parameters");
+    }
+  }
+  rejectDuplicateKeys(file, root, "section", "");
+  for (const auto& kv : root) {
+    readSection(file, kv.first.as<std::string>(), kv.second, config, key_lines);
   }
   try {
-    validate(config.posecell.network);
-    validate(config.posecell.viewcells);
-    validateMclParams(config.mcl);
+    validate(config);
+  } catch (const ParameterError& e) {
+    // At the line that set the value; a value from the preset has no line in this file.
+    const auto it = key_lines.find(e.key());
+    throw InputError(file, it == key_lines.end() ? 0 : it->second, e.what());
   } catch (const ConfigError& e) {
-    throw InputError(file, e.what());
-  }
-  if (!(config.posecell.field.sigma > 0.0) || !(config.posecell.field.max_distance > 0.0)) {
-    throw InputError(file, "posecell field_sigma and field_max_distance must be positive");
+    throw InputError(file, e.what());  // two values that disagree: the file as a whole
   }
 }
 

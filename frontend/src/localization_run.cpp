@@ -1,7 +1,9 @@
 #include "bioloc/frontend/localization_run.hpp"
 
+#include <cctype>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -70,7 +72,64 @@ std::unique_ptr<LocalizerSetup> makeLocalizer(const OccupancyGrid& map,
   return s;
 }
 
+// The run's filter on laser messages: one stream only, the others counted.
+class LaserFilter {
+ public:
+  explicit LaserFilter(LaserChoice choice) {
+    if (choice == LaserChoice::FLaser) chosen_ = carmen::LaserType::FLaser;
+    if (choice == LaserChoice::RLaser) chosen_ = carmen::LaserType::RLaser;
+    if (choice == LaserChoice::RobotLaser1) chosen_ = carmen::LaserType::RobotLaser1;
+  }
+
+  /// Whether to use a message of this type; the first type seen is chosen under Auto.
+  bool accept(carmen::LaserType type) {
+    if (!chosen_) chosen_ = type;
+    if (type == *chosen_) return true;
+    ++skipped_;
+    return false;
+  }
+
+  [[nodiscard]] const std::optional<carmen::LaserType>& chosen() const { return chosen_; }
+  [[nodiscard]] std::size_t skipped() const { return skipped_; }
+
+ private:
+  std::optional<carmen::LaserType> chosen_;
+  std::size_t skipped_ = 0;
+};
+
+// Everything about the options that can be wrong, before the map is touched.
+void checkOptions(const LocalizationRunOptions& options) {
+  if (options.method == LocalizationMethod::Mcl) {
+    validateMclParams(options.config.mcl);
+  } else {
+    validate(options.config.posecell);
+  }
+  if (options.initial_pose) {
+    checkGaussianPrior(*options.initial_pose, options.initial_sigma[0], options.initial_sigma[1]);
+  }
+}
+
+[[noreturn]] void refuseLogWithoutScans(const std::filesystem::path& log,
+                                        const LaserFilter& lasers) {
+  if (lasers.skipped() == 0) {
+    throw InputError(log.string(), "no laser message (FLASER, RLASER or ROBOTLASER1) in the log");
+  }
+  throw InputError(log.string(), "no " + std::string(carmen::laserTypeName(*lasers.chosen())) +
+                                     " message in the log (" + std::to_string(lasers.skipped()) +
+                                     " laser messages of other types)");
+}
+
 }  // namespace
+
+LaserChoice parseLaserChoice(const std::string& name) {
+  std::string upper = name;
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (upper == "AUTO") return LaserChoice::Auto;
+  if (upper == "FLASER") return LaserChoice::FLaser;
+  if (upper == "RLASER") return LaserChoice::RLaser;
+  if (upper == "ROBOTLASER1") return LaserChoice::RobotLaser1;
+  throw ConfigError("unknown laser '" + name + "' (expected auto, FLASER, RLASER or ROBOTLASER1)");
+}
 
 LocalizationMethod parseLocalizationMethod(const std::string& name) {
   if (name == "posecell") return LocalizationMethod::PoseCell;
@@ -81,6 +140,7 @@ LocalizationMethod parseLocalizationMethod(const std::string& name) {
 LocalizationRunResult runLocalization(const OccupancyGrid& map, const std::filesystem::path& log,
                                       const LocalizationRunOptions& options) {
   const auto start = Clock::now();
+  checkOptions(options);
   carmen::LogReader reader(log);  // open first: a missing log fails before any heavy setup
   if (map.count(Occupancy::Free) == 0) {
     throw InputError("map", "has no free cell to localize in");
@@ -96,6 +156,7 @@ LocalizationRunResult runLocalization(const OccupancyGrid& map, const std::files
   result.setup_seconds = secondsSince(start);
 
   LocalizationDriver driver(*setup->localizer, setup->gate);
+  LaserFilter lasers(options.laser);
   RunProgress progress;
   double first_stamp = 0.0;
   double next_report = options.progress_interval;
@@ -105,7 +166,7 @@ LocalizationRunResult runLocalization(const OccupancyGrid& map, const std::files
       continue;
     }
     const auto* laser = std::get_if<carmen::LaserMessage>(&*message);
-    if (laser == nullptr) continue;
+    if (laser == nullptr || !lasers.accept(laser->type)) continue;
     if (result.trajectory.empty()) first_stamp = laser->scan.stamp;
     const std::size_t updates_before = driver.updates();
     result.trajectory.push_back(driver.processScan(laser->robot_pose, laser->scan));
@@ -122,12 +183,15 @@ LocalizationRunResult runLocalization(const OccupancyGrid& map, const std::files
       }
     }
   }
+  if (result.trajectory.empty()) refuseLogWithoutScans(log, lasers);
+  result.laser_type = lasers.chosen();
+  result.skipped_laser_messages = lasers.skipped();
   result.scans = driver.scans();
   result.updates = driver.updates();
   result.update_seconds = driver.updateSeconds();
   result.wall_seconds = secondsSince(start);
+  result.reinitializations = setup->localizer->reinitializations();
   if (setup->posecell != nullptr) {
-    result.reinitializations = setup->posecell->reinitializations();
     if (const ViewCellRelocalizer* v = setup->posecell->viewCells()) {
       result.view_cells = v->cells().size();
       result.view_cell_stats = v->stats();

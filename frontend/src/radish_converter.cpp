@@ -9,6 +9,7 @@
 #include "bioloc/frontend/carmen_writer.hpp"
 #include "bioloc/frontend/case_directory.hpp"
 #include "bioloc/frontend/tum_io.hpp"
+#include "bioloc/io/input_registry.hpp"
 #include "bioloc/maps/ros_map_io.hpp"
 
 namespace bioloc {
@@ -232,6 +233,8 @@ carmen::MessageStamps stampsAt(double t, const std::string& host) {
 RadishConversionReport convertRadish(const fs::path& corrected_log, const fs::path& output_dir,
                                      const RadishConversionParams& params) {
   if (params.kidnaps < 0) throw ConfigError("the number of kidnaps cannot be negative");
+  io::noteInput(corrected_log);  // the source may sit in the output directory as run.log
+  io::OutputDirectory staging(output_dir, caseDirectoryLayout());
   std::size_t repaired = 0;
   SourceLog log = readSource(corrected_log, params.repair_reverse_motion, repaired);
   RadishConversionReport report;
@@ -248,13 +251,12 @@ RadishConversionReport convertRadish(const fs::path& corrected_log, const fs::pa
   posed.clear();
   posed.shrink_to_fit();
 
-  fs::create_directories(output_dir);
-  const CaseDirectory dir{output_dir};
+  const CaseDirectory dir{staging.staging()};
   saveRosMap(map, dir.mapYaml());
   report.map_width = map.geometry().width;
   report.map_height = map.geometry().height;
 
-  const fs::path log_path = params.compress_log ? output_dir / "run.log.gz" : dir.runLog();
+  const fs::path log_path = dir.root / (params.compress_log ? "run.log.gz" : "run.log");
   carmen::LogWriter writer(log_path);
   writer.writeComment("bioloc case converted from " + (params.source_name.empty()
                                                            ? corrected_log.filename().string()
@@ -328,6 +330,7 @@ RadishConversionReport convertRadish(const fs::path& corrected_log, const fs::pa
   meta.extra["truth_in_free_fraction"] = report.truth_in_free_fraction;
   meta.extra["odometry_reverse_steps_repaired"] = report.reverse_steps_repaired;
   writeCaseMeta(dir.meta(), meta);
+  staging.commit();
   return report;
 }
 

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "atomic_file.hpp"
+#include "bioloc/io/output_file.hpp"
 #include "bioloc/core/error.hpp"
 #include "line_source.hpp"
 #include "text_fields.hpp"
@@ -138,7 +138,7 @@ void writeTum(const std::filesystem::path& path, const Trajectory& trajectory) {
                                   " is lower than the previous one");
     }
   }
-  detail::AtomicFile file(path);
+  io::OutputFile file(path);
   file.write("# timestamp x y z qx qy qz qw\n");
   std::string line;
   for (const StampedPose& p : trajectory) {

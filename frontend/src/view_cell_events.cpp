@@ -2,13 +2,13 @@
 
 #include <cstdio>
 
-#include "atomic_file.hpp"
+#include "bioloc/io/output_file.hpp"
 
 namespace bioloc {
 
 void writeInjectionsCsv(const std::filesystem::path& path,
                         const std::vector<ViewCellInjection>& injections) {
-  detail::AtomicFile out(path);
+  io::OutputFile out(path);
   out.write("stamp,update,cell,x,y,theta,energy,score\n");
   char line[256];
   for (const ViewCellInjection& e : injections) {

@@ -6,6 +6,7 @@
 #include "bioloc/core/error.hpp"
 #include "bioloc/maps/octomap_slicer.hpp"
 #include "bioloc/maps/ros_map_io.hpp"
+#include "bioloc/maps/ros_map_metadata.hpp"
 
 namespace bioloc {
 namespace {
@@ -21,6 +22,12 @@ std::string extensionOf(const std::filesystem::path& path) {
 bool isOctomapPath(const std::filesystem::path& path) {
   const std::string ext = extensionOf(path);
   return ext == ".bt" || ext == ".ot";
+}
+
+std::vector<std::filesystem::path> mapFiles(const std::filesystem::path& path) {
+  const std::string ext = extensionOf(path);
+  if (ext == ".yaml" || ext == ".yml") return {path, readRosMapMetadata(path).image};
+  return {path};
 }
 
 OccupancyGrid loadMap(const std::filesystem::path& path, const MapLoadOptions& options) {

@@ -1,12 +1,15 @@
 #include "bioloc/maps/pgm_io.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <fstream>
 #include <iterator>
 #include <limits>
-#include <sstream>
+#include <new>
+#include <optional>
 
 #include "bioloc/core/error.hpp"
+#include "bioloc/io/output_file.hpp"
 #include "bioloc/maps/map_size_limit.hpp"
 
 namespace bioloc {
@@ -18,10 +21,15 @@ bool isPgmSpace(char c) {
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
+/// Thrown by a cursor over the first bytes of a file when the header runs past them.
+struct HeaderNeedsMoreBytes {};
+
 /// Walks the text part of a PGM (header, and the raster of P2) keeping the 1-based line.
+/// Over a prefix of a file (more_follows), reaching its end means "read more", not an error.
 class PgmCursor {
  public:
-  PgmCursor(std::string_view bytes, const std::string& source) : bytes_(bytes), source_(source) {}
+  PgmCursor(std::string_view bytes, const std::string& source, bool more_follows = false)
+      : bytes_(bytes), source_(source), more_follows_(more_follows) {}
 
   [[nodiscard]] bool atEnd() const { return pos_ >= bytes_.size(); }
   [[nodiscard]] std::size_t line() const { return line_; }
@@ -44,11 +52,13 @@ class PgmCursor {
         break;
       }
     }
+    needMoreIfAtEnd();
     return pos_ != start;
   }
 
   /// Reads a decimal unsigned integer that ends at whitespace, a comment or the end of input.
   std::uint32_t readUnsigned(const char* what) {
+    needMoreIfAtEnd();
     if (atEnd()) {
       fail(std::string("unexpected end of file, expected ") + what);
     }
@@ -61,6 +71,7 @@ class PgmCursor {
       }
       ++pos_;
     }
+    needMoreIfAtEnd();  // the number may go on in the bytes not read yet
     if (pos_ == start || (!atEnd() && !isPgmSpace(bytes_[pos_]) && bytes_[pos_] != '#')) {
       pos_ = start;
       fail(std::string("expected ") + what + ", found '" + token() + "'");
@@ -71,6 +82,7 @@ class PgmCursor {
   /// Consumes exactly one whitespace character (a comment counts as its line end, as in
   /// libnetpbm), as the netpbm format requires between maxval and a binary raster.
   bool consumeSingleSpace() {
+    needMoreIfAtEnd();
     if (atEnd()) {
       return false;
     }
@@ -78,6 +90,7 @@ class PgmCursor {
       while (!atEnd() && bytes_[pos_] != '\n') {
         ++pos_;
       }
+      needMoreIfAtEnd();
       if (atEnd()) {
         return false;
       }
@@ -89,6 +102,10 @@ class PgmCursor {
   }
 
  private:
+  void needMoreIfAtEnd() const {
+    if (more_follows_ && atEnd()) throw HeaderNeedsMoreBytes{};
+  }
+
   void advance() {
     if (bytes_[pos_] == '\n') {
       ++line_;
@@ -107,27 +124,104 @@ class PgmCursor {
 
   std::string_view bytes_;
   const std::string& source_;
+  bool more_follows_ = false;
   std::size_t pos_ = 0;
   std::size_t line_ = 1;
 };
+
+/// What a PGM header says. raster_offset is where the samples start, from the file's
+/// first byte (P5: after the single whitespace; P2: right after maxval).
+struct PgmHeader {
+  bool binary = true;
+  std::uint32_t width = 0;
+  std::uint32_t height = 0;
+  std::uint32_t maxval = 0;
+  std::size_t raster_offset = 0;
+
+  [[nodiscard]] std::uint64_t sampleCount() const { return std::uint64_t{width} * height; }
+  [[nodiscard]] std::uint64_t binaryRasterBytes() const {
+    return sampleCount() * (maxval > 255 ? 2u : 1u);
+  }
+  [[nodiscard]] std::string sizeText() const {
+    return std::to_string(width) + "x" + std::to_string(height);
+  }
+};
+
+/// Reads the magic and the header fields (not the whitespace after maxval) from `header`,
+/// a cursor over the bytes after the 2-byte magic.
+PgmHeader readHeaderFields(std::string_view bytes, PgmCursor& header, const std::string& source,
+                           bool more_follows) {
+  if (bytes.size() < 2 && more_follows) throw HeaderNeedsMoreBytes{};
+  if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2')) {
+    PgmCursor(bytes, source)
+        .fail("not a PGM image (the file must start with the magic number P5 or P2)");
+  }
+  auto field = [&](const char* what) {
+    if (!header.skipSpaceAndComments() && !header.atEnd()) {
+      header.fail(std::string("expected whitespace before ") + what);
+    }
+    return header.readUnsigned(what);
+  };
+  PgmHeader h;
+  h.binary = bytes[1] == '5';
+  h.width = field("the image width");
+  if (h.width == 0) {
+    header.fail("image width is 0; it must be positive");
+  }
+  h.height = field("the image height");
+  if (h.height == 0) {
+    header.fail("image height is 0; it must be positive");
+  }
+  h.maxval = field("maxval");
+  if (h.maxval == 0 || h.maxval > 65535) {
+    header.fail("maxval " + std::to_string(h.maxval) + " is outside 1..65535");
+  }
+  return h;
+}
+
+/// The header's size against the limit and against `file_bytes`, the whole file's length:
+/// every sample needs at least one byte. Before anything is allocated.
+void checkHeaderSize(const PgmHeader& h, std::uint64_t file_bytes, const std::string& source) {
+  if (h.sampleCount() > file_bytes) {
+    throw InputError(source, "truncated PGM: the header says " + h.sizeText() +
+                                 " but the file holds only " + std::to_string(file_bytes) +
+                                 " bytes");
+  }
+  checkMapSize(h.width, h.height, source);
+}
+
+/// The single whitespace between maxval and a binary raster; sets raster_offset.
+void consumeRasterSeparator(PgmHeader& h, PgmCursor& header, const std::string& source) {
+  if (h.binary && !header.consumeSingleSpace()) {
+    if (header.atEnd()) {
+      throw InputError(source, "truncated PGM: no pixel data after the header");
+    }
+    header.fail("expected one whitespace character between maxval and the pixel data");
+  }
+  h.raster_offset = 2 + header.position();
+}
+
+/// A binary raster must be exactly as long as the header says.
+void checkBinaryRasterLength(const PgmHeader& h, std::uint64_t available,
+                             const std::string& source) {
+  const std::uint64_t needed = h.binaryRasterBytes();
+  const std::string size_text =
+      h.sizeText() + " (" + std::to_string(needed) + " bytes of pixel data)";
+  if (available < needed) {
+    throw InputError(source, "truncated PGM: the header says " + size_text + " but only " +
+                                 std::to_string(available) + " bytes follow");
+  }
+  if (available > needed) {
+    throw InputError(source, "PGM has " + std::to_string(available - needed) +
+                                 " bytes after the pixel data the header announces, " + size_text +
+                                 "; multi-image files are not supported");
+  }
+}
 
 void readRasterBinary(std::string_view bytes, std::size_t start, const std::string& source,
                       PgmImage& image) {
   const std::size_t count = image.samples.size();
   const std::size_t bytes_per_sample = image.maxval > 255 ? 2 : 1;
-  const std::size_t needed = count * bytes_per_sample;
-  const std::size_t available = bytes.size() - start;
-  std::ostringstream size_text;
-  size_text << image.width << "x" << image.height << " (" << needed << " bytes of pixel data)";
-  if (available < needed) {
-    throw InputError(source, "truncated PGM: the header says " + size_text.str() + " but only " +
-                                 std::to_string(available) + " bytes follow");
-  }
-  if (available > needed) {
-    throw InputError(source, "PGM has " + std::to_string(available - needed) +
-                                 " bytes after the pixel data the header announces, " +
-                                 size_text.str() + "; multi-image files are not supported");
-  }
   const auto* raw = reinterpret_cast<const unsigned char*>(bytes.data() + start);
   for (std::size_t i = 0; i < count; ++i) {
     const std::uint16_t value =
@@ -179,68 +273,109 @@ std::uint8_t PgmImage::at8(int x, int y) const {
 }
 
 PgmImage parsePgm(std::string_view bytes, const std::string& source) {
-  PgmCursor cursor(bytes, source);
-  if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2')) {
-    cursor.fail("not a PGM image (the file must start with the magic number P5 or P2)");
-  }
-  const bool binary = bytes[1] == '5';
   // The magic holds no newline, so a cursor over the bytes after it still counts lines exactly.
-  PgmCursor header(bytes.substr(2), source);
-  auto field = [&](const char* what) {
-    if (!header.skipSpaceAndComments() && !header.atEnd()) {
-      header.fail(std::string("expected whitespace before ") + what);
-    }
-    return header.readUnsigned(what);
-  };
+  PgmCursor header(bytes.size() < 2 ? std::string_view() : bytes.substr(2), source);
+  PgmHeader h = readHeaderFields(bytes, header, source, false);
+  checkHeaderSize(h, bytes.size(), source);
+  consumeRasterSeparator(h, header, source);
+  if (h.binary) checkBinaryRasterLength(h, bytes.size() - h.raster_offset, source);
   PgmImage image;
-  const std::uint32_t width = field("the image width");
-  if (width == 0) {
-    header.fail("image width is 0; it must be positive");
-  }
-  const std::uint32_t height = field("the image height");
-  if (height == 0) {
-    header.fail("image height is 0; it must be positive");
-  }
-  const std::uint32_t maxval = field("maxval");
-  if (maxval == 0 || maxval > 65535) {
-    header.fail("maxval " + std::to_string(maxval) + " is outside 1..65535");
-  }
-  image.width = static_cast<int>(width);
-  image.height = static_cast<int>(height);
-  image.maxval = static_cast<int>(maxval);
-  const std::uint64_t count = static_cast<std::uint64_t>(width) * height;
-  // Every sample needs at least one byte of input: reject impossible sizes before allocating.
-  if (count > bytes.size()) {
-    throw InputError(source, "truncated PGM: the header says " + std::to_string(width) + "x" +
-                                 std::to_string(height) + " but the file holds only " +
-                                 std::to_string(bytes.size()) + " bytes");
-  }
-  checkMapSize(width, height, source);
-  image.samples.assign(static_cast<std::size_t>(count), 0);
-  if (binary) {
-    if (!header.consumeSingleSpace()) {
-      if (header.atEnd()) {
-        throw InputError(source, "truncated PGM: no pixel data after the header");
-      }
-      header.fail("expected one whitespace character between maxval and the pixel data");
-    }
-    readRasterBinary(bytes, 2 + header.position(), source, image);
+  image.width = static_cast<int>(h.width);
+  image.height = static_cast<int>(h.height);
+  image.maxval = static_cast<int>(h.maxval);
+  image.samples.assign(static_cast<std::size_t>(h.sampleCount()), 0);
+  if (h.binary) {
+    readRasterBinary(bytes, h.raster_offset, source, image);
   } else {
     readRasterAscii(header, image);
   }
   return image;
 }
 
+namespace {
+
+constexpr std::size_t kFirstHeaderRead = 4096;
+
+/// Reads up to `count` more bytes of `in` onto `bytes`; returns how many came.
+std::size_t readMore(std::ifstream& in, std::string& bytes, std::size_t count,
+                     const std::string& source) {
+  const std::size_t old_size = bytes.size();
+  bytes.resize(old_size + count);
+  in.read(bytes.data() + old_size, static_cast<std::streamsize>(count));
+  if (in.bad()) throw InputError(source, "error while reading PGM image");
+  const auto got = static_cast<std::size_t>(in.gcount());
+  bytes.resize(old_size + got);
+  return got;
+}
+
+/// The header of a PGM file read from its first bytes only (more while a comment or a
+/// field runs past them), checked against the file's length and the map size limit: a
+/// header promising 40000 x 40000 fails here, before 1.6 GB are read. `prefix` keeps the
+/// bytes read; `file_bytes` shrinks to them if the file turns out shorter.
+PgmHeader readCheckedHeader(std::ifstream& in, std::uint64_t& file_bytes, std::string& prefix,
+                            const std::string& source) {
+  std::size_t want = kFirstHeaderRead;
+  for (;;) {
+    const auto missing =
+        static_cast<std::size_t>(std::min<std::uint64_t>(want, file_bytes) - prefix.size());
+    if (readMore(in, prefix, missing, source) < missing) file_bytes = prefix.size();
+    const bool more_follows = prefix.size() < file_bytes;
+    try {
+      const std::string_view bytes(prefix);
+      PgmCursor header(bytes.size() < 2 ? std::string_view() : bytes.substr(2), source,
+                       more_follows);
+      PgmHeader h = readHeaderFields(bytes, header, source, more_follows);
+      checkHeaderSize(h, file_bytes, source);
+      consumeRasterSeparator(h, header, source);
+      if (h.binary) checkBinaryRasterLength(h, file_bytes - h.raster_offset, source);
+      return h;
+    } catch (const HeaderNeedsMoreBytes&) {
+      want *= 2;
+    }
+  }
+}
+
+/// The file's length in bytes, or nullopt when it has none (a pipe).
+std::optional<std::uint64_t> streamLength(std::ifstream& in) {
+  in.seekg(0, std::ios::end);
+  const std::streamoff end = in.tellg();
+  in.seekg(0, std::ios::beg);
+  if (end < 0 || !in) {
+    in.clear();
+    in.seekg(0, std::ios::beg);
+    return std::nullopt;
+  }
+  return static_cast<std::uint64_t>(end);
+}
+
+/// The whole file: its header checked first when its length is known.
+std::string readCheckedBytes(std::ifstream& in, const std::string& source) {
+  std::string bytes;
+  if (std::optional<std::uint64_t> length = streamLength(in)) {
+    readCheckedHeader(in, *length, bytes, source);
+    readMore(in, bytes, static_cast<std::size_t>(*length - bytes.size()), source);
+  }
+  // Whatever is left: all of a pipe, or bytes appended to the file while it was read
+  // (which parsePgm then rejects as trailing data).
+  bytes.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(source, "error while reading PGM image");
+  return bytes;
+}
+
+}  // namespace
+
 PgmImage readPgm(const std::filesystem::path& path) {
+  const std::string source = path.string();
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw InputError(path.string(), "cannot open PGM image");
+    throw InputError(source, "cannot open PGM image");
   }
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) {
-    throw InputError(path.string(), "error while reading PGM image");
+  try {
+    return parsePgm(readCheckedBytes(in, source), source);
+  } catch (const std::bad_alloc&) {
+    // Within the map size limit but beyond this machine's memory (or ulimit -v).
+    throw ResourceLimitError(source + ": out of memory while reading the PGM image");
   }
-  return parsePgm(bytes, path.string());
 }
 
 void writePgm(const PgmImage& image, const std::filesystem::path& path) {
@@ -270,16 +405,9 @@ void writePgm(const PgmImage& image, const std::filesystem::path& path) {
     }
     raster.push_back(static_cast<char>(v & 0xFF));
   }
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    throw InputError(source, "cannot open for writing");
-  }
-  out << "P5\n" << image.width << ' ' << image.height << '\n' << image.maxval << '\n';
-  out.write(raster.data(), static_cast<std::streamsize>(raster.size()));
-  out.close();
-  if (!out) {
-    throw InputError(source, "error while writing PGM image");
-  }
+  std::string header = "P5\n" + std::to_string(image.width) + ' ' + std::to_string(image.height) +
+                       '\n' + std::to_string(image.maxval) + '\n';
+  io::writeFileAtomically(path, header + raster);
 }
 
 }  // namespace bioloc

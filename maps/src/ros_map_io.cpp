@@ -6,6 +6,8 @@
 #include <system_error>
 
 #include "bioloc/core/error.hpp"
+#include "bioloc/io/output_file.hpp"
+#include "bioloc/io/output_path.hpp"
 
 namespace bioloc {
 namespace {
@@ -105,6 +107,7 @@ void saveRosMap(const OccupancyGrid& map, const std::filesystem::path& yaml_path
   if (g.width <= 0 || g.height <= 0) {
     throw InputError(yaml_path.string(), "cannot save an empty map");
   }
+  io::checkOutputFile(yaml_path);  // before the PGM, so a refused YAML leaves no new image
   const std::filesystem::path image_name = yaml_path.stem().string() + ".pgm";
   PgmImage image;
   image.width = g.width;
@@ -120,21 +123,15 @@ void saveRosMap(const OccupancyGrid& map, const std::filesystem::path& yaml_path
   }
   writePgm(image, yaml_path.parent_path() / image_name);
 
-  std::ofstream out(yaml_path, std::ios::trunc);
-  if (!out) {
-    throw InputError(yaml_path.string(), "cannot open for writing");
-  }
-  out << "image: " << quotedYaml(image_name.string()) << '\n'
-      << "resolution: " << roundTripText(g.resolution) << '\n'
-      << "origin: [" << roundTripText(g.origin_x) << ", " << roundTripText(g.origin_y) << ", 0.0]\n"
-      << "negate: 0\n"
-      << "occupied_thresh: 0.65\n"
-      << "free_thresh: 0.196\n"
-      << "mode: trinary\n";
-  out.close();
-  if (!out) {
-    throw InputError(yaml_path.string(), "error while writing map YAML file");
-  }
+  const std::string yaml = "image: " + quotedYaml(image_name.string()) + '\n' +
+                           "resolution: " + roundTripText(g.resolution) + '\n' + "origin: [" +
+                           roundTripText(g.origin_x) + ", " + roundTripText(g.origin_y) +
+                           ", 0.0]\n" +
+                           "negate: 0\n"
+                           "occupied_thresh: 0.65\n"
+                           "free_thresh: 0.196\n"
+                           "mode: trinary\n";
+  io::writeFileAtomically(yaml_path, yaml);
 }
 
 }  // namespace bioloc

@@ -3,11 +3,15 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "bioloc/core/error.hpp"
+#include "bioloc/core/map_limits.hpp"
 
 namespace bioloc {
 namespace {
@@ -54,6 +58,32 @@ class MetadataParser {
       fail(node, what + " must be finite, found '" + node.Scalar() + "'");
     }
     return value;
+  }
+
+  /// A finite number within [min, max] (`what` names it in the messages).
+  [[nodiscard]] double bounded(const YAML::Node& node, const std::string& what, double min,
+                               double max, const char* unit) const {
+    const double value = number(node, what);
+    if (value < min || value > max) {
+      char range[120];
+      std::snprintf(range, sizeof range, " must lie in [%g, %g] %s, found ", min, max, unit);
+      fail(node, what + range + node.Scalar());
+    }
+    return value;
+  }
+
+  /// yaml-cpp keeps every entry of a mapping, but root[key] finds only the first: a
+  /// repeated key would silently lose its second value.
+  void rejectDuplicateKeys() const {
+    std::map<std::string, std::size_t> first_line;
+    for (const auto& kv : root_) {
+      if (!kv.first.IsScalar()) continue;  // not a key map_server reads: ignored, as others
+      const auto [it, inserted] = first_line.emplace(kv.first.Scalar(), lineOf(kv.first));
+      if (!inserted) {
+        fail(kv.first, "duplicate key '" + kv.first.Scalar() + "' (first given at line " +
+                           std::to_string(it->second) + ")");
+      }
+    }
   }
 
   [[nodiscard]] double threshold(const char* key, double fallback) const {
@@ -128,6 +158,7 @@ RosMapMetadata parseRosMapMetadata(std::string_view yaml_text, const std::string
   }
   const YAML::Node& const_root = root;
   const MetadataParser parser(const_root, source);
+  parser.rejectDuplicateKeys();
   RosMapMetadata meta;
 
   const YAML::Node image = parser.required("image");
@@ -138,18 +169,19 @@ RosMapMetadata parseRosMapMetadata(std::string_view yaml_text, const std::string
   meta.image = image_path.is_absolute() ? image_path : base_dir / image_path;
   meta.image_line = lineOf(image);
 
+  // 1e9 m per cell overflowed the pose cells' int sizes; 1e-9 left them on one cell.
   const YAML::Node resolution = parser.required("resolution");
-  meta.resolution = parser.number(resolution, "'resolution'");
-  if (meta.resolution <= 0.0) {
-    parser.fail(resolution, "'resolution' must be positive, found " + resolution.Scalar());
-  }
+  meta.resolution = parser.bounded(resolution, "'resolution'", kMinMapResolution, kMaxMapResolution,
+                                   "m per cell");
 
   const YAML::Node origin = parser.required("origin");
   if (!origin.IsSequence() || origin.size() != 3) {
     parser.fail(origin, "'origin' must be a list [x, y, yaw]");
   }
-  meta.origin_x = parser.number(origin[0], "origin x");
-  meta.origin_y = parser.number(origin[1], "origin y");
+  meta.origin_x =
+      parser.bounded(origin[0], "origin x", -kMaxMapOriginMagnitude, kMaxMapOriginMagnitude, "m");
+  meta.origin_y =
+      parser.bounded(origin[1], "origin y", -kMaxMapOriginMagnitude, kMaxMapOriginMagnitude, "m");
   const double yaw = parser.number(origin[2], "origin yaw");
   if (std::abs(yaw) > kMaxYaw) {
     parser.fail(origin[2], "origin yaw is " + origin[2].Scalar() +

@@ -181,18 +181,17 @@ TEST(LogWriter, InvalidBeamsComeBackInvalid) {
 TEST(LogWriter, IsAtomic) {
   ScratchDir dir;
   const auto path = dir.file("atomic.log");
-  const auto temp = dir.file("atomic.log.tmp");
   test::writeBytes(path, "ODOM 0 0 0 0 0 0 1 old 1\n");
+  test::writeBytes(dir.file("atomic.log.tmp"), "a user's own file\n");
   std::mt19937 rng(5);
   {
     LogWriter writer(path);
     writer.write(odomMessage(rng));
-    EXPECT_TRUE(std::filesystem::exists(temp));
-    // The previous log is untouched until close().
+    // The previous log is untouched until close(), and the data has no name yet.
     EXPECT_EQ(std::get<OdomMessage>(readAll(path).at(0)).stamps.host, "old");
     writer.close();
-    EXPECT_FALSE(std::filesystem::exists(temp));
   }
+  EXPECT_EQ(test::readBytes(dir.file("atomic.log.tmp")), "a user's own file\n");
   EXPECT_EQ(std::get<OdomMessage>(readAll(path).at(0)).stamps.host, "merci");
 
   // Without close(), the destructor leaves neither a temp file nor a new log.
@@ -202,7 +201,9 @@ TEST(LogWriter, IsAtomic) {
     writer.write(odomMessage(rng));
   }
   EXPECT_FALSE(std::filesystem::exists(other));
-  EXPECT_FALSE(std::filesystem::exists(dir.file("interrupted.log.gz.tmp")));
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path())) ++entries;
+  EXPECT_EQ(entries, 2u);  // atomic.log and the user's atomic.log.tmp: no temp file left
 }
 
 TEST(LogWriter, UnwritablePathThrows) {

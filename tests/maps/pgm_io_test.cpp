@@ -120,7 +120,7 @@ TEST(PgmIoTest, WriteRejectsInconsistentImages) {
   EXPECT_THROW(writePgm(image, dir / "a.pgm"), InputError);
   EXPECT_THROW(writePgm(PgmImage{}, dir / "a.pgm"), InputError);
   image.samples = {1, 2, 3, 4};
-  EXPECT_THROW(writePgm(image, dir / "no_such_dir" / "a.pgm"), InputError);
+  EXPECT_THROW(writePgm(image, dir / "no_such_dir" / "a.pgm"), OutputPathError);
 }
 
 TEST(PgmIoTest, RejectsBadMagic) {

@@ -221,7 +221,8 @@ TEST(RosMapIoTest, SaveRejectsEmptyMapsAndUnwritablePaths) {
   const auto dir = test::freshTestDir();
   EXPECT_THROW(saveRosMap(OccupancyGrid(), dir / "empty.yaml"), InputError);
   const OccupancyGrid map({0.0, 0.0, 1.0, 2, 2}, F);
-  EXPECT_THROW(saveRosMap(map, dir / "absent" / "m.yaml"), InputError);
+  EXPECT_THROW(saveRosMap(map, dir / "absent" / "m.yaml"), OutputPathError);
+  EXPECT_FALSE(std::filesystem::exists(dir / "absent"));
 }
 
 // ---- bad YAML -------------------------------------------------------------------------------
@@ -260,8 +261,8 @@ TEST(RosMapIoTest, BadYamlValuesNameTheirLine) {
     std::string where;
     std::string what;
   } cases[] = {
-      {"image: a.pgm\nresolution: 0\norigin: [0, 0, 0]\n", ":2:", "positive"},
-      {"image: a.pgm\nresolution: -0.1\norigin: [0, 0, 0]\n", ":2:", "positive"},
+      {"image: a.pgm\nresolution: 0\norigin: [0, 0, 0]\n", ":2:", "must lie in [0.0001, 100]"},
+      {"image: a.pgm\nresolution: -0.1\norigin: [0, 0, 0]\n", ":2:", "must lie in [0.0001, 100]"},
       {"image: a.pgm\nresolution: fine\norigin: [0, 0, 0]\n", ":2:", "number"},
       {"image: a.pgm\nresolution: .nan\norigin: [0, 0, 0]\n", ":2:", "finite"},
       {"image: a.pgm\nresolution: [1]\norigin: [0, 0, 0]\n", ":2:", "number"},

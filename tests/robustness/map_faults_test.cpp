@@ -113,7 +113,8 @@ TEST(MapFaultsPoseCell, FreeIslandInUnknownSpaceStaysFinite) {
 
 TEST_P(MapFaults, TrackingStartOffTheMapStaysFinite) {
   // An initial pose 1 km away: nothing of the Gaussian lands on the map. The pose cells
-  // fall back to a global start (documented); MCL particles carry on off the map.
+  // fall back to a global start (documented), and so does MCL when none of its particles
+  // lands on the map.
   ScratchDir dir;
   const std::vector<LogScan> scans = driveScans(8);
   writeLog(dir.file("run.log"), scans);

@@ -282,14 +282,14 @@ TEST(CaseSimulator, RefusesANonEmptyDirectoryUnlessForced) {
   test::TempDir dir;
   std::ofstream(dir.path() / "notes.txt") << "keep me\n";
   const SimConfig c = shortConfig(Scenario::Tracking, 5.0);
-  EXPECT_THROW(simulateCase(c, dir.path()), ConfigError);
+  EXPECT_THROW(simulateCase(c, dir.path()), OutputPathError);
   EXPECT_FALSE(fs::exists(dir.path() / "run.log"));
   SimOutputOptions force;
   force.force = true;
   EXPECT_NO_THROW(simulateCase(c, dir.path(), force));
   EXPECT_TRUE(fs::exists(dir.path() / "run.log"));
   EXPECT_TRUE(fs::exists(dir.path() / "notes.txt"));
-  EXPECT_THROW(simulateCase(c, dir.path() / "notes.txt", force), ConfigError);
+  EXPECT_THROW(simulateCase(c, dir.path() / "notes.txt", force), OutputPathError);
 }
 
 TEST(CaseSimulator, ABadConfigWritesNothing) {

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "bioloc/core/error.hpp"
+#include "bioloc/core/map_limits.hpp"
 #include "bioloc/core/mcl/kld_sampling.hpp"
 #include "bioloc/core/mcl/systematic_resampler.hpp"
 #include "bioloc/core/parallel_loops.hpp"
@@ -58,6 +59,7 @@ const MclParams& validated(const MclParams& params) {
 
 const LikelihoodGrid& checkedField(const LikelihoodGrid& field) {
   const GridGeometry& g = field.geometry();
+  checkMapGeometry(g, "MCL");
   if (g.width <= 0 || g.height <= 0 || !(g.resolution > 0.0) ||
       field.values.cells.size() != g.size()) {
     throw ConfigError("MCL likelihood field is empty or its cells do not match its geometry");
@@ -81,6 +83,7 @@ MclLocalizer::MclLocalizer(const LikelihoodGrid& field, const Grid2D<std::uint8_
       sensor_(checkedField(field),
               {params.z_hit, params.z_rand, params.max_beams, params.sensor_model}),
       free_space_(free_mask),
+      map_geometry_(field.geometry()),
       clusterer_(params.max_particles) {
   const std::size_t n = params_.max_particles;
   poses_.reserve(n);
@@ -109,13 +112,7 @@ void MclLocalizer::initializeGlobal() {
 }
 
 void MclLocalizer::initializeGaussian(const Pose2D& mean, double sigma_xy, double sigma_theta) {
-  if (!std::isfinite(sigma_xy) || !std::isfinite(sigma_theta) || sigma_xy < 0.0 ||
-      sigma_theta < 0.0) {
-    throw ConfigError("MCL Gaussian initialisation needs finite, non-negative sigmas");
-  }
-  if (!finitePose(mean)) {
-    throw ConfigError("MCL Gaussian initialisation needs a finite mean pose");
-  }
+  checkGaussianPrior(mean, sigma_xy, sigma_theta);
   const mcl::StreamDraws draws = rng_.stream(epoch_++, RngStream::InitPose);
   poses_.resize(params_.max_particles);
   forEachParticle(poses_.size(), [&](std::size_t i) {
@@ -129,6 +126,19 @@ void MclLocalizer::initializeGaussian(const Pose2D& mean, double sigma_xy, doubl
   last_recovery_probability_ = 0.0;
   weighings_since_resample_ = 0;
   estimate_stale_ = true;
+  // Nothing to track when the whole Gaussian lies off the map: start globally instead.
+  if (!anyParticleOnTheMap()) initializeGlobal();
+}
+
+bool MclLocalizer::onTheMap(const Pose2D& pose) const {
+  const GridGeometry& g = map_geometry_;
+  const double u = (pose.x - g.origin_x) / g.resolution;
+  const double v = (pose.y - g.origin_y) / g.resolution;
+  return u >= 0.0 && v >= 0.0 && u < g.width && v < g.height;  // false for NaN too
+}
+
+bool MclLocalizer::anyParticleOnTheMap() const {
+  return std::any_of(poses_.begin(), poses_.end(), [&](const Pose2D& p) { return onTheMap(p); });
 }
 
 void MclLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
@@ -136,6 +146,14 @@ void MclLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
     throw std::logic_error("MclLocalizer::update before initialisation");
   }
   predict(motion);
+  ++updates_;
+  // Off the map every particle scores the same outside value: the weights carry no
+  // information and the filter would drift there for ever, so start over globally.
+  if (!anyParticleOnTheMap()) {
+    initializeGlobal();
+    ++reinitializations_;
+    last_reinitialization_ = ReinitializationEvent{updates_, "every particle left the map"};
+  }
   if (weigh(scan) && ++weighings_since_resample_ >= params_.resample_interval) {
     resample();
   }

@@ -1,21 +1,37 @@
 #include "bioloc/core/mcl/mcl_params.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "bioloc/core/error.hpp"
+#include "bioloc/core/parameter_range.hpp"
 
 namespace bioloc {
 
 namespace {
 
-void require(bool ok, const std::string& what) {
-  if (!ok) {
-    throw ConfigError("MCL parameter " + what);
-  }
-}
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-bool finite(double v) { return std::isfinite(v); }
+// The documented ranges (docs/PARAMETERS.md, "Valid ranges"; a test compares the two).
+constexpr ParameterRange kAlpha{0.0, 10.0};
+// The filter holds about 150 bytes per particle from construction on (poses, weights,
+// resampling and clustering scratch): 10 million is 1.5 GB, far beyond any AMCL setting.
+constexpr ParameterRange kParticles{1.0, static_cast<double>(kMaxParticles)};
+constexpr ParameterRange kKldErr{0.0, 1.0, true};
+constexpr ParameterRange kKldZ{0.0, 10.0, true};
+constexpr ParameterRange kMixtureWeight{0.0, 1.0};
+constexpr ParameterRange kSigmaHit{0.0, 10.0, true};
+constexpr ParameterRange kMaxDistance{0.0, 100.0, true};
+constexpr ParameterRange kMaxBeams{1.0, 100000.0};  // the CARMEN reader's beam limit
+constexpr ParameterRange kResampleInterval{1.0, 1000.0};
+constexpr ParameterRange kRecoveryAlpha{0.0, 1.0};
+constexpr ParameterRange kUpdateMinD{0.0, 100.0};
+constexpr ParameterRange kUpdateMinA{0.0, kTwoPi};
+
+void check(const char* name, double value, const ParameterRange& range, const char* unit = "") {
+  requireInRange(std::string("mcl.") + name, value, range, unit);
+}
 
 }  // namespace
 
@@ -42,36 +58,34 @@ MclParams mclPreset(std::string_view name) {
 std::vector<std::string_view> mclPresetNames() { return {"amcl", "augmented", "amcl_literal"}; }
 
 void validateMclParams(const MclParams& p) {
-  require(finite(p.alpha1) && p.alpha1 >= 0.0, "alpha1 must be finite and >= 0");
-  require(finite(p.alpha2) && p.alpha2 >= 0.0, "alpha2 must be finite and >= 0");
-  require(finite(p.alpha3) && p.alpha3 >= 0.0, "alpha3 must be finite and >= 0");
-  require(finite(p.alpha4) && p.alpha4 >= 0.0, "alpha4 must be finite and >= 0");
-  require(p.min_particles >= 1, "min_particles must be >= 1");
-  require(p.max_particles >= p.min_particles, "max_particles must be >= min_particles");
-  // The filter holds about 150 bytes per particle from construction on (poses, weights,
-  // resampling and clustering scratch): 10 million is 1.5 GB, far beyond any AMCL setting.
-  require(p.max_particles <= kMaxParticles,
-          "max_particles must be <= " + std::to_string(kMaxParticles) + " (memory bound)");
-  require(finite(p.kld_err) && p.kld_err > 0.0, "kld_err must be finite and > 0");
-  require(finite(p.kld_z), "kld_z must be finite");
-  require(finite(p.z_hit) && p.z_hit >= 0.0, "z_hit must be finite and >= 0");
-  require(finite(p.z_rand) && p.z_rand >= 0.0, "z_rand must be finite and >= 0");
-  require(p.z_hit + p.z_rand > 0.0, "z_hit + z_rand must be > 0");
-  require(finite(p.sigma_hit) && p.sigma_hit > 0.0, "sigma_hit must be finite and > 0");
-  require(finite(p.likelihood_max_dist) && p.likelihood_max_dist > 0.0,
-          "likelihood_max_dist must be finite and > 0");
-  require(p.max_beams >= 1, "max_beams must be >= 1");
-  require(p.sensor_model == MclSensorModel::Product || p.sensor_model == MclSensorModel::AmclCube,
-          "sensor_model is not a known form");
-  require(p.resample_interval >= 1, "resample_interval must be >= 1");
-  require(
-      finite(p.recovery_alpha_slow) && p.recovery_alpha_slow >= 0.0 && p.recovery_alpha_slow <= 1.0,
-      "recovery_alpha_slow must lie in [0, 1]");
-  require(
-      finite(p.recovery_alpha_fast) && p.recovery_alpha_fast >= 0.0 && p.recovery_alpha_fast <= 1.0,
-      "recovery_alpha_fast must lie in [0, 1]");
-  require(finite(p.update_min_d) && p.update_min_d >= 0.0, "update_min_d must be finite and >= 0");
-  require(finite(p.update_min_a) && p.update_min_a >= 0.0, "update_min_a must be finite and >= 0");
+  check("alpha1", p.alpha1, kAlpha, "rad^2/rad^2");
+  check("alpha2", p.alpha2, kAlpha, "rad^2/m^2");
+  check("alpha3", p.alpha3, kAlpha, "m^2/m^2");
+  check("alpha4", p.alpha4, kAlpha, "m^2/rad^2");
+  check("min_particles", static_cast<double>(p.min_particles), kParticles);
+  check("max_particles", static_cast<double>(p.max_particles), kParticles);
+  if (p.max_particles < p.min_particles) {
+    throw ConfigError("mcl.max_particles = " + std::to_string(p.max_particles) +
+                      " must be >= mcl.min_particles = " + std::to_string(p.min_particles));
+  }
+  check("kld_err", p.kld_err, kKldErr);
+  check("kld_z", p.kld_z, kKldZ);
+  check("z_hit", p.z_hit, kMixtureWeight);
+  check("z_rand", p.z_rand, kMixtureWeight);
+  if (!(p.z_hit + p.z_rand > 0.0)) {
+    throw ConfigError("mcl.z_hit + mcl.z_rand must be > 0 (both are 0)");
+  }
+  check("sigma_hit", p.sigma_hit, kSigmaHit, "m");
+  check("likelihood_max_dist", p.likelihood_max_dist, kMaxDistance, "m");
+  check("max_beams", static_cast<double>(p.max_beams), kMaxBeams);
+  if (p.sensor_model != MclSensorModel::Product && p.sensor_model != MclSensorModel::AmclCube) {
+    throw ParameterError("mcl.sensor_model", "mcl.sensor_model is not a known form");
+  }
+  check("resample_interval", static_cast<double>(p.resample_interval), kResampleInterval);
+  check("recovery_alpha_slow", p.recovery_alpha_slow, kRecoveryAlpha);
+  check("recovery_alpha_fast", p.recovery_alpha_fast, kRecoveryAlpha);
+  check("update_min_d", p.update_min_d, kUpdateMinD, "m");
+  check("update_min_a", p.update_min_a, kUpdateMinA, "rad");
 }
 
 }  // namespace bioloc

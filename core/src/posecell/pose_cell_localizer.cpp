@@ -30,6 +30,7 @@ void PoseCellLocalizer::initializeGlobal() {
 
 void PoseCellLocalizer::initializeGaussian(const Pose2D& mean, double sigma_xy,
                                            double sigma_theta) {
+  checkGaussianPrior(mean, sigma_xy, sigma_theta);
   network_.initializeGaussian(mean, sigma_xy, sigma_theta);
   initialized_ = true;
   dead_ = false;

@@ -5,49 +5,68 @@
 #include <string>
 
 #include "bioloc/core/error.hpp"
+#include "bioloc/core/parameter_range.hpp"
 
 namespace bioloc {
 namespace {
 
-void require(bool ok, const char* name, const char* rule) {
-  if (!ok) throw ConfigError(std::string("pose-cell parameter ") + name + " must be " + rule);
-}
+constexpr double kPi = std::numbers::pi;
 
-bool finiteNonNegative(double v) { return std::isfinite(v) && v >= 0.0; }
+// The documented ranges (docs/PARAMETERS.md, "Valid ranges"; a test compares the two).
+// Upper bounds stop values that cannot be meant from costing memory or minutes: e.g. an
+// excitation sigma of 1000 m spreads every cell over the whole network at each step.
+constexpr ParameterRange kCellSizeXy{0.02, 10.0};          // below 2 cm a global start outgrows RAM
+constexpr ParameterRange kCellSizeTheta{0.01, kPi / 2.0};  // 4 .. 628 theta bins
+constexpr ParameterRange kInitSamples{1.0, 1e7};
+constexpr ParameterRange kObservationGamma{0.0, 1000.0, true};
+constexpr ParameterRange kMaxBeams{0.0, 100000.0};  // the CARMEN reader's beam limit
+constexpr ParameterRange kSigmaXy{0.0, 2.0};        // m: 20 cells at the default size
+constexpr ParameterRange kSigmaTheta{0.0, 2.0};     // rad
+constexpr ParameterRange kExcitationCoefficient{0.0, 10.0};
+constexpr ParameterRange kInhibitionCoefficient{0.0, 1.0};
+constexpr ParameterRange kUnitFraction{0.0, 1.0};
+constexpr ParameterRange kOpenFraction{0.0, 1.0, false, true};
+// One pose spreads trilinearly over 2x2x2 cells: a smaller cap would cut every injection.
+constexpr ParameterRange kMaxActiveCells{8.0, 4294967296.0};
+constexpr ParameterRange kKernelTruncation{1.0, 10.0};
+constexpr ParameterRange kRefinementIterations{0.0, 100.0};
+constexpr ParameterRange kRefinementGateXy{0.0, 10.0};
+constexpr ParameterRange kRefinementGateTheta{0.0, kPi};
+
+void check(const char* name, double value, const ParameterRange& range, const char* unit = "") {
+  requireInRange(std::string("posecell.") + name, value, range, unit);
+}
 
 }  // namespace
 
 void validate(const PoseCellParams& p) {
-  require(std::isfinite(p.cell_size_xy) && p.cell_size_xy > 0.0, "cell_size_xy", "> 0");
-  require(std::isfinite(p.cell_size_theta) && p.cell_size_theta > 0.0 &&
-              p.cell_size_theta <= std::numbers::pi / 2.0,
-          "cell_size_theta", "in (0, pi/2]");
-  require(p.init_samples > 0, "init_samples", "> 0");
-  require(std::isfinite(p.observation_gamma) && p.observation_gamma > 0.0 &&
-              p.observation_gamma <= 1000.0,
-          "observation_gamma", "in (0, 1000]");
-  require(finiteNonNegative(p.excitation_sigma_xy), "excitation_sigma_xy", ">= 0");
-  require(finiteNonNegative(p.excitation_sigma_theta), "excitation_sigma_theta", ">= 0");
-  require(finiteNonNegative(p.excitation_coefficient), "excitation_coefficient", ">= 0");
-  require(finiteNonNegative(p.inhibition_sigma_xy), "inhibition_sigma_xy", ">= 0");
-  require(finiteNonNegative(p.inhibition_sigma_theta), "inhibition_sigma_theta", ">= 0");
-  require(finiteNonNegative(p.inhibition_coefficient), "inhibition_coefficient", ">= 0");
-  require(finiteNonNegative(p.global_inhibition), "global_inhibition", ">= 0");
-  require(!p.global_inhibition_relative || p.global_inhibition < 1.0, "global_inhibition",
-          "< 1 when relative (a fraction of the maximum)");
-  require(p.prune_fraction >= 0.0 && p.prune_fraction < 1.0, "prune_fraction", "in [0, 1)");
-  // One pose spreads trilinearly over 2x2x2 cells: a smaller cap would cut every injection.
-  require(p.max_active_cells == 0 || p.max_active_cells >= 8, "max_active_cells",
-          "0 (no cap) or >= 8");
-  require(p.packet_threshold_fraction >= 0.0 && p.packet_threshold_fraction <= 1.0,
-          "packet_threshold_fraction", "in [0, 1]");
-  require(std::isfinite(p.kernel_truncation_sigmas) && p.kernel_truncation_sigmas >= 1.0 &&
-              p.kernel_truncation_sigmas <= 10.0,
-          "kernel_truncation_sigmas", "in [1, 10]");
-  require(p.refinement_iterations >= 0 && p.refinement_iterations <= 100, "refinement_iterations",
-          "in [0, 100]");
-  require(finiteNonNegative(p.refinement_gate_xy), "refinement_gate_xy", ">= 0");
-  require(finiteNonNegative(p.refinement_gate_theta), "refinement_gate_theta", ">= 0");
+  check("cell_size_xy", p.cell_size_xy, kCellSizeXy, "m");
+  check("cell_size_theta", p.cell_size_theta, kCellSizeTheta, "rad");
+  check("init_samples", static_cast<double>(p.init_samples), kInitSamples);
+  check("observation_gamma", p.observation_gamma, kObservationGamma);
+  check("max_beams", static_cast<double>(p.max_beams), kMaxBeams);
+  check("excitation_sigma_xy", p.excitation_sigma_xy, kSigmaXy, "m");
+  check("excitation_sigma_theta", p.excitation_sigma_theta, kSigmaTheta, "rad");
+  check("excitation_coefficient", p.excitation_coefficient, kExcitationCoefficient);
+  check("inhibition_sigma_xy", p.inhibition_sigma_xy, kSigmaXy, "m");
+  check("inhibition_sigma_theta", p.inhibition_sigma_theta, kSigmaTheta, "rad");
+  check("inhibition_coefficient", p.inhibition_coefficient, kInhibitionCoefficient);
+  // Relative: a fraction of the maximum; absolute: of the activity, which sums to 1. Either
+  // way 1 or more wipes out every cell.
+  check("global_inhibition", p.global_inhibition, kOpenFraction);
+  check("prune_fraction", p.prune_fraction, kOpenFraction);
+  if (p.max_active_cells != 0 &&
+      !kMaxActiveCells.contains(static_cast<double>(p.max_active_cells))) {
+    throw ParameterError("posecell.max_active_cells",
+                         "posecell.max_active_cells = " + std::to_string(p.max_active_cells) +
+                             " is outside its valid range " + kMaxActiveCells.text() +
+                             " (or 0: no cap)");
+  }
+  check("packet_threshold_fraction", p.packet_threshold_fraction, kUnitFraction);
+  check("kernel_truncation_sigmas", p.kernel_truncation_sigmas, kKernelTruncation);
+  check("refinement_iterations", p.refinement_iterations, kRefinementIterations);
+  check("refinement_gate_xy", p.refinement_gate_xy, kRefinementGateXy, "m");
+  check("refinement_gate_theta", p.refinement_gate_theta, kRefinementGateTheta, "rad");
 }
 
 PoseCellParams poseCellPreset(std::string_view name) {

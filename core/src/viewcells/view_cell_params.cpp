@@ -1,75 +1,80 @@
 #include "bioloc/core/viewcells/view_cell_params.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "bioloc/core/error.hpp"
+#include "bioloc/core/parameter_range.hpp"
 
 namespace bioloc {
 
 namespace {
 
-// The pair table indexes corners with 16 bits and grows with the square of the corner
-// count; a thousand corners is far beyond any LiDAR landmark.
-constexpr std::size_t kMaxCornersLimit = 1000;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-void require(bool ok, const std::string& what) {
-  if (!ok) {
-    throw ConfigError("view cell parameter " + what);
-  }
+// The documented ranges (docs/PARAMETERS.md, "Valid ranges"; a test compares the two).
+// The pair table indexes corners with 16 bits and grows with the square of the corner
+// count; a thousand corners is far beyond any LiDAR landmark. Two corners fit any rigid
+// transform exactly, so a third is the first real evidence.
+constexpr ParameterRange kCorners{3.0, 1000.0};
+constexpr ParameterRange kVoxelSize{0.0, 1.0, true};
+constexpr ParameterRange kCurvatureNeighbours{1.0, 100.0};
+constexpr ParameterRange kCurvature{0.0, 0.5};  // surface variation of 2D points
+constexpr ParameterRange kDistanceUpTo10{0.0, 10.0};
+constexpr ParameterRange kArmResidual{0.0, 1.0};
+constexpr ParameterRange kCandidates{1.0, 1000.0};
+constexpr ParameterRange kPositiveUpTo2{0.0, 2.0, true};
+constexpr ParameterRange kRatio{0.0, 1.0, true};
+constexpr ParameterRange kRansacIterations{1.0, 1e6};
+constexpr ParameterRange kConfidence{0.0, 1.0, true, true};
+constexpr ParameterRange kMinPairDistance{0.0, 100.0};
+constexpr ParameterRange kSignatureMaxDistance{0.0, 1000.0, true};
+constexpr ParameterRange kSignatureCountWeight{0.0, 100.0};
+constexpr ParameterRange kRegistrationSpacing{0.0, 1000.0};
+constexpr ParameterRange kTurn{0.0, kTwoPi};
+constexpr ParameterRange kUnitInterval{0.0, 1.0};
+constexpr ParameterRange kMaxInjections{1.0, 100.0};
+
+void check(const char* name, double value, const ParameterRange& range, const char* unit = "") {
+  requireInRange(std::string("viewcells.") + name, value, range, unit);
 }
 
-bool finite(double v) { return std::isfinite(v); }
-
-bool unitInterval(double v) { return finite(v) && v >= 0.0 && v <= 1.0; }
+double count(std::size_t n) { return static_cast<double>(n); }
 
 }  // namespace
 
 void validate(const ViewCellParams& p) {
-  require(finite(p.voxel_size) && p.voxel_size > 0.0, "voxel_size must be finite and > 0");
-  require(p.curvature_neighbours >= 1, "curvature_neighbours must be >= 1");
-  require(finite(p.corner_curvature_min) && p.corner_curvature_min >= 0.0 &&
-              p.corner_curvature_min <= 0.5,
-          "corner_curvature_min must lie in [0, 0.5]");
-  require(finite(p.corner_suppression_radius) && p.corner_suppression_radius >= 0.0,
-          "corner_suppression_radius must be finite and >= 0");
-  require(finite(p.break_distance) && p.break_distance >= 0.0,
-          "break_distance must be finite and >= 0");
-  require(finite(p.break_range_fraction) && p.break_range_fraction >= 0.0,
-          "break_range_fraction must be finite and >= 0");
-  require(finite(p.refine_max_arm_residual) && p.refine_max_arm_residual >= 0.0,
-          "refine_max_arm_residual must be finite and >= 0");
-  // Two corners fit any rigid transform exactly; a third is the first real evidence.
-  require(p.min_corners >= 3, "min_corners must be >= 3");
-  require(p.max_corners >= p.min_corners, "max_corners must be >= min_corners");
-  require(p.max_corners <= kMaxCornersLimit,
-          "max_corners must be <= " + std::to_string(kMaxCornersLimit));
-  require(p.candidates >= 1, "candidates must be >= 1");
-  require(finite(p.inlier_distance) && p.inlier_distance > 0.0,
-          "inlier_distance must be finite and > 0");
-  require(p.min_inliers >= 3, "min_inliers must be >= 3");
-  require(finite(p.min_inlier_ratio) && p.min_inlier_ratio > 0.0 && p.min_inlier_ratio <= 1.0,
-          "min_inlier_ratio must lie in (0, 1]");
-  require(p.ransac_iterations >= 1, "ransac_iterations must be >= 1");
-  require(finite(p.ransac_confidence) && p.ransac_confidence > 0.0 && p.ransac_confidence < 1.0,
-          "ransac_confidence must lie in (0, 1)");
-  require(finite(p.pair_distance_tolerance) && p.pair_distance_tolerance > 0.0,
-          "pair_distance_tolerance must be finite and > 0");
-  require(finite(p.min_pair_distance) && p.min_pair_distance >= 0.0,
-          "min_pair_distance must be finite and >= 0");
-  require(finite(p.signature_max_distance) && p.signature_max_distance > 0.0,
-          "signature_max_distance must be finite and > 0");
-  require(finite(p.signature_count_weight) && p.signature_count_weight >= 0.0,
-          "signature_count_weight must be finite and >= 0");
-  require(finite(p.registration_spacing) && p.registration_spacing >= 0.0,
-          "registration_spacing must be finite and >= 0");
-  require(finite(p.registration_turn) && p.registration_turn >= 0.0,
-          "registration_turn must be finite and >= 0");
-  require(unitInterval(p.register_min_confidence), "register_min_confidence must lie in [0, 1]");
-  require(unitInterval(p.injection_energy), "injection_energy must lie in [0, 1]");
-  require(unitInterval(p.inject_below_confidence), "inject_below_confidence must lie in [0, 1]");
-  require(unitInterval(p.inject_below_fit), "inject_below_fit must lie in [0, 1]");
-  require(p.max_injections >= 1, "max_injections must be >= 1");
+  check("voxel_size", p.voxel_size, kVoxelSize, "m");
+  check("curvature_neighbours", count(p.curvature_neighbours), kCurvatureNeighbours);
+  check("corner_curvature_min", p.corner_curvature_min, kCurvature);
+  check("corner_suppression_radius", p.corner_suppression_radius, kDistanceUpTo10, "m");
+  check("break_distance", p.break_distance, kDistanceUpTo10, "m");
+  check("break_range_fraction", p.break_range_fraction, kUnitInterval);
+  check("refine_max_arm_residual", p.refine_max_arm_residual, kArmResidual, "m");
+  check("min_corners", count(p.min_corners), kCorners);
+  check("max_corners", count(p.max_corners), kCorners);
+  if (p.max_corners < p.min_corners) {
+    throw ConfigError("viewcells.max_corners = " + std::to_string(p.max_corners) +
+                      " must be >= viewcells.min_corners = " + std::to_string(p.min_corners));
+  }
+  check("candidates", count(p.candidates), kCandidates);
+  check("inlier_distance", p.inlier_distance, kPositiveUpTo2, "m");
+  check("min_inliers", count(p.min_inliers), kCorners);
+  check("min_inlier_ratio", p.min_inlier_ratio, kRatio);
+  check("ransac_iterations", count(p.ransac_iterations), kRansacIterations);
+  check("ransac_confidence", p.ransac_confidence, kConfidence);
+  check("pair_distance_tolerance", p.pair_distance_tolerance, kPositiveUpTo2, "m");
+  check("min_pair_distance", p.min_pair_distance, kMinPairDistance, "m");
+  check("signature_max_distance", p.signature_max_distance, kSignatureMaxDistance, "m");
+  check("signature_count_weight", p.signature_count_weight, kSignatureCountWeight);
+  check("registration_spacing", p.registration_spacing, kRegistrationSpacing, "m");
+  check("registration_turn", p.registration_turn, kTurn, "rad");
+  check("register_min_confidence", p.register_min_confidence, kUnitInterval);
+  check("injection_energy", p.injection_energy, kUnitInterval);
+  check("inject_below_confidence", p.inject_below_confidence, kUnitInterval);
+  check("inject_below_fit", p.inject_below_fit, kUnitInterval);
+  check("max_injections", count(p.max_injections), kMaxInjections);
 }
 
 }  // namespace bioloc

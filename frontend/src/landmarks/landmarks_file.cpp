@@ -8,7 +8,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "../atomic_file.hpp"
+#include "bioloc/io/output_file.hpp"
 #include "../line_source.hpp"
 #include "../text_fields.hpp"
 #include "bioloc/core/error.hpp"
@@ -219,7 +219,7 @@ std::vector<StoredViewCell> readLandmarksFile(const std::filesystem::path& path)
 void writeLandmarksFile(const std::filesystem::path& path, const std::vector<StoredViewCell>& cells,
                         const std::string& comment) {
   checkWritable(cells);
-  detail::AtomicFile file(path);
+  io::OutputFile file(path);
   std::string text = std::string(kMagic) + " " + std::to_string(kVersion) + "\n";
   std::size_t begin = 0;
   while (!comment.empty() && begin <= comment.size()) {

@@ -39,17 +39,6 @@ std::size_t sampleCount(double duration, double rate) {
 
 nlohmann::json poseJson(const Pose2D& p) { return nlohmann::json::array({p.x, p.y, p.theta}); }
 
-void checkOutputDirectory(const fs::path& directory, bool force) {
-  if (!fs::exists(directory)) return;
-  if (!fs::is_directory(directory)) {
-    throw ConfigError("output " + directory.string() + " exists and is not a directory");
-  }
-  if (!force && !fs::is_empty(directory)) {
-    throw ConfigError("output directory " + directory.string() +
-                      " is not empty (use --force to overwrite the case files in it)");
-  }
-}
-
 std::string describe(const SimConfig& c) {
   std::ostringstream s;
   // No scenario here: it lives in meta.json, so that a tracking and a global case of one seed
@@ -139,7 +128,8 @@ std::vector<KidnapSpec> kidnapSchedule(const SimConfig& c) {
 SimSummary simulateCase(const SimConfig& c, const fs::path& directory,
                         const SimOutputOptions& options) {
   validateSimConfig(c);
-  checkOutputDirectory(directory, options.force);
+  io::refuseNonEmptyDirectory(directory, options.force, "--force");
+  io::OutputDirectory staging(directory, caseDirectoryLayout());
 
   const World world = makeWorld(c.world, c.seed);
   const OccupancyGrid map = rasterizeWorld(world, {c.map_resolution});
@@ -152,8 +142,7 @@ SimSummary simulateCase(const SimConfig& c, const fs::path& directory,
   const TrajectoryParams trajectory{c.duration, c.motion, c.planner, kidnapSchedule(c)};
   const TruePath path = generateTrajectory(world, trajectory, trajectory_rng, &summary.trajectory);
 
-  const CaseDirectory out{directory};
-  fs::create_directories(directory);
+  const CaseDirectory out{staging.staging()};
   saveRosMap(map, out.mapYaml());
 
   carmen::LogWriter log(out.runLog());
@@ -202,6 +191,7 @@ SimSummary simulateCase(const SimConfig& c, const fs::path& directory,
   log.close();
   writeTum(out.groundTruth(), truth);
   writeCaseMeta(out.meta(), makeMeta(c, path));
+  staging.commit();
 
   summary.duration = c.duration;
   summary.scans = scans;

@@ -39,4 +39,30 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// @brief An output path bioloc refuses to write: an input of the same command, a device,
+/// a FIFO, a directory, or a place that does not exist or cannot be written. A usage error,
+/// raised before any heavy work where the command can know it.
+class OutputPathError : public std::runtime_error {
+ public:
+  /// @brief The message names the path: `path: why it is refused`.
+  OutputPathError(const std::string& path, const std::string& why)
+      : std::runtime_error(path + ": " + why) {}
+};
+
+/// @brief Writing an output failed while it was being written (disk full, I/O error,
+/// file size limit). The old file, if any, is left as it was.
+class WriteError : public std::runtime_error {
+ public:
+  /// @brief The message names the path: `path: what failed`.
+  WriteError(const std::string& path, const std::string& what)
+      : std::runtime_error(path + ": " + what) {}
+};
+
+/// @brief A request beyond one of bioloc's resource limits (map cells, active cells,
+/// particles), refused before the memory is taken.
+class ResourceLimitError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace bioloc

@@ -2,6 +2,9 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
+#include <string>
+
 #include "bioloc/core/laser_scan.hpp"
 #include "bioloc/core/pose2d.hpp"
 
@@ -15,6 +18,18 @@ struct PoseEstimate {
   /// Share of the belief (activity or particle weight) that supports this pose, in [0, 1].
   double confidence = 0.0;
 };
+
+/// @brief A global re-initialization: the belief died or left the map and was spread over
+/// the free space again.
+struct ReinitializationEvent {
+  std::size_t update = 0;  ///< 1-based update() call it happened in
+  std::string reason;      ///< e.g. "the scan matched nowhere"
+};
+
+/// @brief Throws ConfigError naming the offending value unless every component of `mean`
+/// is finite and both sigmas are finite and >= 0. Both localizers check a Gaussian start
+/// with it, so a bad prior is an error for either method, never a silent global start.
+void checkGaussianPrior(const Pose2D& mean, double sigma_xy, double sigma_theta);
 
 /// @brief The interface the localization driver uses for both methods (pose cells, MCL).
 ///
@@ -32,6 +47,9 @@ class Localizer {
   virtual void update(const Pose2D& motion, const LaserScan& scan) = 0;
   /// @brief The current best pose.
   [[nodiscard]] virtual PoseEstimate estimate() const = 0;
+  /// @brief How many times the belief was re-initialized over the free space during
+  /// update() (it died, or left the map); 0 for a localizer that never does.
+  [[nodiscard]] virtual std::size_t reinitializations() const { return 0; }
 };
 
 }  // namespace bioloc

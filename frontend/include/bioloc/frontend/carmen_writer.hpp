@@ -10,8 +10,8 @@ namespace bioloc::carmen {
 
 /// @brief Writes a CARMEN log that LogReader (and other CARMEN readers) read back.
 ///
-/// The output goes to `<path>.tmp`, renamed to path by close(), so an interrupted run never
-/// leaves a partial log; a path ending in ".gz" is gzip-compressed. Numbers are written in
+/// The output goes through io::OutputFile: a temp file renamed over path by close(), so an
+/// interrupted run never leaves a partial log, and inputs, devices and FIFOs are refused; a path ending in ".gz" is gzip-compressed. Numbers are written in
 /// the shortest form that reads back to the same double (or float, for ranges), so reading
 /// a written message gives back the same values.
 ///
@@ -28,10 +28,10 @@ namespace bioloc::carmen {
 ///
 /// write() throws std::invalid_argument for a message the reader would reject (non-finite
 /// poses or stamps, empty or multi-token host or name, FLASER scans of another layout);
-/// I/O failures throw std::runtime_error naming the file.
+/// I/O failures throw OutputPathError or WriteError naming the file.
 class LogWriter {
  public:
-  /// @brief Starts `<path>.tmp`; throws std::runtime_error if it cannot be created.
+  /// @brief Starts the temp file; throws OutputPathError (a refused path) or WriteError.
   explicit LogWriter(const std::filesystem::path& path);
   /// @brief Without close(), removes the temp file: an interrupted run leaves nothing.
   ~LogWriter();

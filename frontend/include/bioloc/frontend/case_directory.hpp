@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bioloc/core/pose2d.hpp"
+#include "bioloc/io/output_directory.hpp"
 
 namespace bioloc {
 
@@ -35,8 +36,13 @@ CaseMeta readCaseMeta(const std::filesystem::path& meta_json);
 ///
 /// Throws std::invalid_argument for a CaseMeta that readCaseMeta would reject (unknown
 /// scenario, non-finite numbers, negative sigmas, unsorted kidnaps, `extra` not an object
-/// or holding one of the reserved keys) and std::runtime_error on I/O failure.
+/// or holding one of the reserved keys) and OutputPathError or WriteError on I/O failure.
 void writeCaseMeta(const std::filesystem::path& meta_json, const CaseMeta& meta);
+
+/// @brief The entries of a case directory (what simulate and convert write): map.yaml,
+/// map.pgm, run.log or run.log.gz, groundtruth.tum, meta.json and landmarks.txt. Writing a
+/// case again drops the old ones, landmarks included, and keeps any other file.
+io::DirectoryLayout caseDirectoryLayout();
 
 /// @brief The files of one localization case, all in one directory.
 struct CaseDirectory {

@@ -13,7 +13,7 @@ namespace bioloc {
 Cloud3D readKittiBin(const std::filesystem::path& path);
 
 /// @brief Writes a cloud as a KITTI `.bin` file (intensity 0).
-/// @throws std::runtime_error naming the file when it cannot be written.
+/// @throws OutputPathError (a refused path) or WriteError naming the file.
 void writeKittiBin(const std::filesystem::path& path, const Cloud3D& cloud);
 
 /// @brief Reads the x, y, z fields of a PCD file (ascii, binary or binary_compressed; any point
@@ -28,7 +28,7 @@ void writeKittiBin(const std::filesystem::path& path, const Cloud3D& cloud);
 Cloud3D readPcd(const std::filesystem::path& path);
 
 /// @brief Writes a cloud as a binary PCD file of PointXYZ.
-/// @throws std::invalid_argument for an empty cloud (PCL writes none); std::runtime_error
+/// @throws std::invalid_argument for an empty cloud (PCL reads none back); OutputPathError or WriteError
 /// naming the file when it cannot be written.
 void writePcd(const std::filesystem::path& path, const Cloud3D& cloud);
 

@@ -11,11 +11,11 @@ namespace bioloc {
 /// row per beam (angle in radians, range and the endpoint x, y in metres in the scan's
 /// frame); a beam without a valid reading has `nan` for range, x and y. Numbers are written
 /// in their shortest round-trip form.
-/// @throws std::runtime_error naming the file when it cannot be written.
+/// @throws OutputPathError (a refused path) or WriteError naming the file.
 void writeScanCsv(const std::filesystem::path& path, const LaserScan& scan);
 
 /// @brief Writes points as CSV, atomically: a header `x,y,z`, one row per point (metres).
-/// @throws std::runtime_error naming the file when it cannot be written.
+/// @throws OutputPathError (a refused path) or WriteError naming the file.
 void writeCloudCsv(const std::filesystem::path& path, const Cloud3D& cloud);
 
 }  // namespace bioloc

@@ -26,7 +26,7 @@ struct CloudLogReport {
 /// equals the robot pose.
 /// @param progress if set, called after each frame with (frames done, frames total).
 /// @throws InputError from the cloud readers, ConfigError for bad projection parameters,
-/// std::runtime_error when the log cannot be written (nothing is left behind then).
+/// OutputPathError or WriteError when the log cannot be written (nothing is left behind then).
 CloudLogReport writeCloudSequenceLog(
     const std::vector<CloudFrame>& frames, const Trajectory& odometry,
     const CloudProjectionParams& projection, const std::filesystem::path& log,

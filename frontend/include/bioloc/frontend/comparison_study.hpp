@@ -9,15 +9,17 @@
 
 #include "bioloc/core/evaluation.hpp"
 #include "bioloc/frontend/localization_run.hpp"
+#include "bioloc/io/output_directory.hpp"
 
 namespace bioloc {
 
 /// @brief A comparison study on one case directory: each method, K seeded runs.
 struct ComparisonOptions {
   std::vector<std::string> methods{"posecell", "mcl"};
-  int runs = 1;                  ///< seeded runs per method
-  std::uint64_t first_seed = 1;  ///< run r uses seed first_seed + r
-  LocalizationConfig config;     ///< parameters of both methods
+  int runs = 1;                           ///< seeded runs per method
+  std::uint64_t first_seed = 1;           ///< run r uses seed first_seed + r
+  LaserChoice laser = LaserChoice::Auto;  ///< the laser stream of the case's log
+  LocalizationConfig config;              ///< parameters of both methods
   EvaluationParams evaluation;
   bool global = false;  ///< ignore the case's initial pose
   /// Pose cells: use the case's landmarks.txt when it has one (the local view cells).
@@ -39,8 +41,14 @@ struct MethodRun {
   LocalizationRunResult cost;  ///< trajectory moved out; counts and timings kept
 };
 
-/// @brief Run the study; writes <method>-run<r>.tum and -errors.csv per run into out_dir,
-/// and -events.csv (view-cell injections) for pose-cell runs with landmarks.
+/// @brief The entries of a comparison's output directory: what runComparison,
+/// writeComparisonJson/Csv and the plotting script write. Anything else there is the
+/// user's and is kept when the directory is written again.
+io::DirectoryLayout comparisonOutputLayout();
+
+/// @brief Run the study; writes <method>-run<r>.tum and -errors.csv per run into out_dir
+/// (which must exist: the staging directory of an io::OutputDirectory), and -events.csv
+/// (view-cell injections) for pose-cell runs with landmarks.
 std::vector<MethodRun> runComparison(const std::filesystem::path& case_dir,
                                      const std::filesystem::path& out_dir,
                                      const ComparisonOptions& options);

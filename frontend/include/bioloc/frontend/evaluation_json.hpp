@@ -18,7 +18,8 @@ inline nlohmann::json statisticsToJson(const ErrorStatistics& s) {
           {"frac_below_thr", s.frac_below_thr}};
 }
 
-/// @brief The whole report: whole_run, after_convergence, convergence, kidnaps, unmatched.
+/// @brief The whole report: whole_run, after_convergence, convergence, kidnaps, unmatched,
+/// missing_groundtruth and coverage.
 inline nlohmann::json evaluationToJson(const EvaluationReport& r) {
   nlohmann::json kidnaps = nlohmann::json::array();
   for (const KidnapRecovery& k : r.kidnaps) {
@@ -34,7 +35,9 @@ inline nlohmann::json evaluationToJson(const EvaluationReport& r) {
             {"time_to_converge_s",
              r.time_to_converge ? nlohmann::json(*r.time_to_converge) : nlohmann::json(nullptr)}}},
           {"kidnaps", kidnaps},
-          {"unmatched", r.unmatched}};
+          {"unmatched", r.unmatched},
+          {"missing_groundtruth", r.missing_groundtruth},
+          {"coverage", r.coverage}};
 }
 
 }  // namespace bioloc

@@ -41,9 +41,20 @@ struct LocalizationConfig {
 /// Throws ConfigError for an unknown name.
 LocalizationConfig localizationPreset(const std::string& name);
 
+/// @brief Checks every parameter of a pose-cell setup against its range (docs/PARAMETERS.md,
+/// "Valid ranges"): the network, the likelihood field, the gate and the view cells.
+/// @throws ParameterError naming the key as `posecell.key` or `viewcells.key`.
+void validate(const PoseCellSetup& setup);
+
+/// @brief Checks both localizers' parameters; see validate(PoseCellSetup) and
+/// validateMclParams.
+void validate(const LocalizationConfig& config);
+
 /// @brief Override fields of `config` from a YAML file with top-level maps `posecell:`,
 /// `viewcells:` and `mcl:` whose keys are the parameter names (docs/PARAMETERS.md). Unknown keys,
-/// wrong types and out-of-range values are InputErrors naming the file and line.
+/// duplicated keys or sections, wrong types and out-of-range values are InputErrors naming the
+/// file and line (a range error: the line of the key, or 0 when the value came from the
+/// preset or two values disagree), with the key as `section.key`.
 void applyConfigYaml(const std::filesystem::path& path, LocalizationConfig& config);
 
 /// @brief The whole configuration as YAML (what `--dump-config` prints); applyConfigYaml

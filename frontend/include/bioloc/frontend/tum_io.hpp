@@ -38,7 +38,7 @@ std::size_t sortByStampWarning(Trajectory& trajectory, std::string_view run = {}
 /// decimals, z = 0, and the quaternion (0, 0, sin(yaw/2), cos(yaw/2)) with 9 decimals.
 ///
 /// Throws std::invalid_argument for non-finite values or decreasing stamps (what readTum
-/// would reject) and std::runtime_error on I/O failure.
+/// would reject) and OutputPathError or WriteError on I/O failure.
 void writeTum(const std::filesystem::path& path, const Trajectory& trajectory);
 
 }  // namespace bioloc

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <vector>
 
 #include "bioloc/maps/occupancy_grid.hpp"
 
@@ -16,6 +17,11 @@ struct MapLoadOptions {
 
 /// @brief Whether a path names an OctoMap file (extension .bt or .ot).
 bool isOctomapPath(const std::filesystem::path& path);
+
+/// @brief The files a map path stands for: a ROS map's YAML and the image it names, or
+/// the OctoMap file. Reads only the YAML (InputError if it is bad): commands note these as
+/// their inputs before any work, so no output can replace them.
+std::vector<std::filesystem::path> mapFiles(const std::filesystem::path& path);
 
 /// @brief Loads a 2D map: a ROS map (.yaml / .yml, see loadRosMap) or a height band of an
 /// OctoMap (.bt / .ot, see loadOctomapSlice).

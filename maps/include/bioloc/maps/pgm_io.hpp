@@ -35,8 +35,11 @@ struct PgmImage {
 /// @throws InputError "source:line: what" (line 0 for errors not tied to a text line).
 PgmImage parsePgm(std::string_view bytes, const std::string& source);
 
-/// @brief Reads a PGM file; see parsePgm.
-/// @throws InputError naming the file.
+/// @brief Reads a PGM file; see parsePgm. The header is read and checked first, against
+/// the file's length and kMaxMapCells, so a file whose header promises a huge raster is
+/// refused before its bytes are read or anything of its size is allocated.
+/// @throws InputError naming the file; ResourceLimitError naming it when the machine runs
+///         out of memory for an image within the limit.
 PgmImage readPgm(const std::filesystem::path& path);
 
 /// @brief Writes a binary PGM (P5; two bytes per sample, big-endian, when maxval > 255).

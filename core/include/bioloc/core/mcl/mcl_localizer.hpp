@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -37,18 +38,25 @@ class MclLocalizer : public Localizer {
   /// mcl::LikelihoodFieldModel) and a mask of free cells (non-zero = free) for
   /// global initialisation and recovery. `field` must outlive the localizer; the mask is
   /// copied. The filter starts empty: call an initialize function before update().
-  /// @throws ConfigError for invalid params, an empty field, a field value outside [0, 1]
-  ///         or a mask without free cells.
+  /// @throws ConfigError for invalid params, an empty field, a field value outside [0, 1],
+  ///         a field outside checkMapGeometry's bounds (ResourceLimitError beyond
+  ///         kMaxMapCells) or a mask without free cells.
   MclLocalizer(const LikelihoodGrid& field, const Grid2D<std::uint8_t>& free_mask,
                const MclParams& params);
 
   /// @brief max_particles poses uniform over the free cells, uniform heading.
   void initializeGlobal() override;
   /// @brief max_particles poses from N(mean, diag(σ_xy², σ_xy², σ_θ²)), as AMCL's pf_init.
-  /// @throws ConfigError if a sigma is negative or anything is not finite.
+  /// When no particle lands on the map, a global start instead (as the pose cells do; not
+  /// counted as a re-initialization).
+  /// @throws ConfigError (checkGaussianPrior) if a sigma is negative or anything is not
+  ///         finite; the filter is left as it was.
   void initializeGaussian(const Pose2D& mean, double sigma_xy, double sigma_theta) override;
   /// @brief predict(motion), weigh(scan) and, every resample_interval weighings, resample().
-  /// The update gate (update_min_d / update_min_a) is the driver's job.
+  /// When the motion has carried every particle off the map (an odometry jump), the filter
+  /// re-initializes globally before weighing, and counts it (reinitializations()), as the
+  /// pose cells do when their activity leaves the map. The update gate (update_min_d /
+  /// update_min_a) is the driver's job.
   /// @throws std::logic_error before initialisation; ConfigError for a non-finite motion;
   ///         InputError for a scan with usable beams but no finite range_max.
   void update(const Pose2D& motion, const LaserScan& scan) override;
@@ -80,6 +88,12 @@ class MclLocalizer : public Localizer {
   /// @brief The recovery probability the last resample() used (recoveryProbability() is
   /// reset to 0 once random particles have been injected, as AMCL does).
   [[nodiscard]] double lastRecoveryProbability() const { return last_recovery_probability_; }
+  /// @brief Global re-initializations in update() because every particle had left the map.
+  [[nodiscard]] std::size_t reinitializations() const override { return reinitializations_; }
+  /// @brief The most recent re-initialization, if any.
+  [[nodiscard]] const std::optional<ReinitializationEvent>& lastReinitialization() const {
+    return last_reinitialization_;
+  }
   /// @brief Whether the filter holds particles.
   [[nodiscard]] bool initialized() const { return !poses_.empty(); }
   /// @brief The parameters in use.
@@ -91,14 +105,20 @@ class MclLocalizer : public Localizer {
   void updateRecoveryAverages(double log_mean_likelihood);
   [[nodiscard]] std::size_t kldResampleSize(double recovery_probability, std::uint64_t epoch);
   void computeEstimate() const;
+  [[nodiscard]] bool onTheMap(const Pose2D& pose) const;
+  [[nodiscard]] bool anyParticleOnTheMap() const;
 
   MclParams params_;
   mcl::OdometryNoise noise_;
   mcl::CounterRng rng_;
   mcl::LikelihoodFieldModel sensor_;
   mcl::FreeSpaceSampler free_space_;
-  std::uint64_t epoch_ = 0;  // one per randomised stage call: keys the random numbers
+  GridGeometry map_geometry_;  // the field's extent: a particle outside it is off the map
+  std::uint64_t epoch_ = 0;    // one per randomised stage call: keys the random numbers
   std::size_t weighings_since_resample_ = 0;
+  std::size_t updates_ = 0;
+  std::size_t reinitializations_ = 0;
+  std::optional<ReinitializationEvent> last_reinitialization_;
 
   std::vector<Pose2D> poses_;
   std::vector<Pose2D> next_poses_;

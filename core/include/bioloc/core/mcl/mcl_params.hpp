@@ -64,8 +64,10 @@ struct MclParams {
 /// @brief The names mclPreset() accepts, for help texts.
 [[nodiscard]] std::vector<std::string_view> mclPresetNames();
 
-/// @brief Checks every field's range.
-/// @throws ConfigError naming the first offending field.
+/// @brief Checks every field's range (docs/PARAMETERS.md, "Valid ranges").
+/// @throws ParameterError (a ConfigError) naming the first offending field as `mcl.key`
+///         with its range; ConfigError when two fields disagree (max_particles <
+///         min_particles, z_hit + z_rand = 0).
 void validateMclParams(const MclParams& params);
 
 }  // namespace bioloc

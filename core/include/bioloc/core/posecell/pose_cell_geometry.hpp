@@ -31,7 +31,9 @@ struct PoseCellGeometry {
   int ntheta = 0;                ///< N_theta, cells along theta (wrapping)
 
   /// @brief Cells covering the map's extent at the given sizes (n_theta = round(2 pi / k)).
-  /// Throws ConfigError for sizes that give an empty or absurd network.
+  /// Throws ConfigError for a map outside checkMapGeometry's bounds or cell sizes that are
+  /// not positive, ResourceLimitError (naming the sizes) for a network beyond 2^34 cells or
+  /// 2^28 cells per heading; sizes are checked as doubles, before any conversion to int.
   static PoseCellGeometry covering(const GridGeometry& map, double cell_size_xy,
                                    double cell_size_theta);
 

@@ -18,12 +18,6 @@
 
 namespace bioloc {
 
-/// @brief A global re-initialization because all activity died.
-struct ReinitializationEvent {
-  std::size_t update = 0;  ///< 1-based update() call it happened in
-  std::string reason;      ///< e.g. "the scan matched nowhere"
-};
-
 /// @brief Localizer on the pose-cell network (the paper's method), with optional sub-cell
 /// refinement of the output.
 ///
@@ -43,6 +37,10 @@ class PoseCellLocalizer final : public Localizer {
                     const Grid2D<std::uint8_t>& free_mask, const PoseCellParams& params);
 
   void initializeGlobal() override;
+  /// @brief Activity around `mean`; a mean whose Gaussian lands nowhere on the map falls
+  /// back to a global start (not counted as a re-initialization).
+  /// @throws ConfigError (checkGaussianPrior) for a non-finite mean or a negative or
+  ///         non-finite sigma; the network is left as it was.
   void initializeGaussian(const Pose2D& mean, double sigma_xy, double sigma_theta) override;
   void update(const Pose2D& motion, const LaserScan& scan) override;
   /// @brief The output pose: refined when refinement is on and was accepted, else the
@@ -73,7 +71,7 @@ class PoseCellLocalizer final : public Localizer {
 
   /// @brief How many times the activity died (and, with reinitialize_when_dead, was spread
   /// over the free space again).
-  [[nodiscard]] std::size_t reinitializations() const { return reinitializations_; }
+  [[nodiscard]] std::size_t reinitializations() const override { return reinitializations_; }
   /// @brief The most recent re-initialization, if any.
   [[nodiscard]] const std::optional<ReinitializationEvent>& lastReinitialization() const {
     return last_reinitialization_;

@@ -10,7 +10,8 @@ namespace bioloc {
 ///
 /// Defaults were chosen by a measured sweep on the simulated maze and the real Freiburg 079
 /// log, raw and refined (docs/POSECELL_SWEEP.md, scripts/sweep_posecell.py).
-/// "Per step" means per accepted scan (one update() call).
+/// "Per step" means per accepted scan (one update() call). The valid range of each field is
+/// in docs/PARAMETERS.md ("Valid ranges") and checked by validate().
 struct PoseCellParams {
   /// @brief Cell edge in x and y (k_xy), metres.
   double cell_size_xy = 0.1;
@@ -82,7 +83,8 @@ struct PoseCellParams {
   bool reinitialize_when_dead = true;
 };
 
-/// @brief Throws ConfigError naming the first parameter outside its valid range.
+/// @brief Throws ParameterError (a ConfigError) naming the first parameter outside its
+/// valid range as `posecell.key`, with the range (docs/PARAMETERS.md, "Valid ranges").
 void validate(const PoseCellParams& params);
 
 /// @brief A named parameter set: "default" (sharpened, relative inhibition, refinement) or

@@ -104,7 +104,9 @@ struct ViewCellParams {
   std::size_t max_injections = 3;
 };
 
-/// @brief Throws ConfigError naming the first parameter outside its valid range.
+/// @brief Throws ParameterError (a ConfigError) naming the first parameter outside its
+/// valid range as `viewcells.key`, with the range (docs/PARAMETERS.md, "Valid ranges");
+/// ConfigError when max_corners < min_corners.
 void validate(const ViewCellParams& params);
 
 }  // namespace bioloc

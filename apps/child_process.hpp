@@ -1,0 +1,27 @@
+#pragma once
+
+// Runs a helper program (the plotting scripts) with an argument vector, never a shell.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace bioloc::cli {
+
+/// @brief How a child process ended.
+struct ChildExit {
+  bool started = false;  ///< false: the program could not be run at all
+  int exit_code = -1;    ///< its exit status, when it exited
+  int signal = 0;        ///< the signal that ended it, or 0
+};
+
+/// @brief Runs `argv[0]` (looked up on PATH when it has no slash) with `argv` and waits.
+/// With `quiet`, its stdout and stderr go to /dev/null. No shell is involved, so no
+/// character of an argument is ever interpreted.
+ChildExit runChild(const std::vector<std::string>& argv, bool quiet);
+
+/// @brief A script of bioloc's: beside an installed binary (`<prefix>/share/bioloc/scripts`),
+/// else in the source tree this binary was built from. Empty when neither has it.
+std::filesystem::path findScript(const std::string& name);
+
+}  // namespace bioloc::cli
