@@ -19,12 +19,13 @@ void writeKittiBin(const std::filesystem::path& path, const Cloud3D& cloud);
 /// @brief Reads the x, y, z fields of a PCD file (ascii, binary or binary_compressed; any point
 /// type that has x, y and z). The VIEWPOINT is not applied.
 ///
-/// PCL's reader crashes on some malformed files, so the header is checked here first (known
-/// keywords, consistent FIELDS/SIZE/TYPE/COUNT, WIDTH * HEIGHT = POINTS, x, y and z fields),
-/// and so is the body against it (ascii: the promised number of rows of numbers; binary: at
-/// least the promised bytes). Only then does PCL (pcl::PCDReader) read the file.
+/// bioloc decodes all three encodings itself (PCL's reader crashed on some malformed files,
+/// and linking it loads VTK): the header is checked first (known keywords, consistent
+/// FIELDS/SIZE/TYPE/COUNT, WIDTH * HEIGHT = POINTS, x, y and z fields), then the body
+/// against it (ascii: rows of numbers; binary: the promised bytes; binary_compressed: an LZF
+/// stream that unpacks to exactly the promised bytes, checked on every read and write).
 /// @throws InputError naming the file, and the line where there is one, when the file is
-/// malformed or PCL cannot read it (PCL then also prints its reason to stderr).
+/// malformed.
 Cloud3D readPcd(const std::filesystem::path& path);
 
 /// @brief Writes a cloud as a binary PCD file of PointXYZ.
