@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <new>
 
 #include "bioloc/core/error.hpp"
@@ -59,6 +60,11 @@ int main(int argc, char** argv) {
   } catch (const bioloc::ResourceLimitError& e) {
     std::fprintf(stderr, "bioloc: error: resource limit: %s\n", e.what());
     return 3;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // Not "filesystem error: ... [path]": the path first, as every other error.
+    std::fprintf(stderr, "bioloc: error: %s: %s\n", e.path1().string().c_str(),
+                 e.code().message().c_str());
+    return 2;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "bioloc: error: out of memory\n");
     return 3;

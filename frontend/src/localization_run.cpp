@@ -169,7 +169,13 @@ LocalizationRunResult runLocalization(const OccupancyGrid& map, const std::files
     if (laser == nullptr || !lasers.accept(laser->type)) continue;
     if (result.trajectory.empty()) first_stamp = laser->scan.stamp;
     const std::size_t updates_before = driver.updates();
-    result.trajectory.push_back(driver.processScan(laser->robot_pose, laser->scan));
+    try {
+      result.trajectory.push_back(driver.processScan(laser->robot_pose, laser->scan));
+    } catch (const InputError& e) {
+      // The localizer rejects a scan it cannot use (a non-finite sensor offset): name the
+      // log line it came from.
+      throw InputError(log.string(), reader.lineNumber(), e.what());
+    }
     if (setup->posecell != nullptr && driver.updates() != updates_before) {
       const auto& injected = setup->posecell->lastInjections();
       result.injections.insert(result.injections.end(), injected.begin(), injected.end());

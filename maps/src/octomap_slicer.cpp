@@ -129,7 +129,12 @@ OccupancyGrid loadOctomapSlice(const std::filesystem::path& path,
                                const OctomapSliceParams& params) {
   checkParams(params);
   const OctomapTree tree = readOctomap(path);
-  OccupancyGrid grid = sliceOctomap(*tree, params);
+  OccupancyGrid grid;
+  try {
+    grid = sliceOctomap(*tree, params);
+  } catch (const InputError& e) {
+    throw InputError(path.string(), e.what());  // e.g. a slice too large: name the file
+  }
   if (grid.geometry().size() == 0) {
     throw InputError(path.string(), "no known voxel lies in the height band [" +
                                         text(params.z_min) + ", " + text(params.z_max) + "] m");

@@ -11,7 +11,17 @@
 #include <set>
 #include <string>
 
+#include "bioloc/io/input_registry.hpp"
+#include "support/scratch_files.hpp"
+
 namespace bioloc::test {
+
+/// @brief A test with a scratch directory; the inputs it notes are forgotten after it.
+class OutputModuleTest : public ::testing::Test {
+ protected:
+  void TearDown() override { io::forgetInputs(); }
+  ScratchDir dir;
+};
 
 /// @brief The names in a directory (hidden ones too), sorted.
 inline std::set<std::string> entriesOf(const std::filesystem::path& dir) {

@@ -29,11 +29,7 @@ ino_t inodeOf(const fs::path& path) {
   return ::lstat(path.c_str(), &info) == 0 ? info.st_ino : 0;
 }
 
-class OutputDirectoryTest : public ::testing::Test {
- protected:
-  void TearDown() override { io::forgetInputs(); }
-  test::ScratchDir dir;
-};
+using OutputDirectoryTest = test::OutputModuleTest;
 
 TEST_F(OutputDirectoryTest, ANewDirectoryAppearsWholeOnCommit) {
   const fs::path target = dir.file("maps/fr079");

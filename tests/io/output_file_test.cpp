@@ -23,11 +23,7 @@ using test::entriesOf;
 using test::readBytes;
 using test::writeBytes;
 
-class OutputFileTest : public ::testing::Test {
- protected:
-  void TearDown() override { io::forgetInputs(); }
-  test::ScratchDir dir;
-};
+using OutputFileTest = test::OutputModuleTest;
 
 TEST_F(OutputFileTest, TheNewFileAppearsOnlyOnCommit) {
   const fs::path target = dir.file("est.tum");

@@ -38,11 +38,9 @@ constexpr bool kSanitized = false;
 // the grid (1 byte per cell), the field (4 bytes per cell) and the distance transform's
 // scratch, about 10 bytes per cell at the peak.
 constexpr double kLoadBudgetMiB = 400.0;
-constexpr double kLoadBudgetSeconds = 10.0;
 // Both localizers on that map, tracking: each copies what it reads (pose cells: two float
 // grids; MCL: the free-cell list), so about 20 bytes per cell more.
 constexpr double kLocalizerBudgetMiB = 800.0;
-constexpr double kLocalizerBudgetSeconds = 10.0;
 
 // Resident and peak resident memory of this process, MiB (/proc/self/status).
 double statusMiB(const std::string& key) {
@@ -131,8 +129,8 @@ TEST(LargeMap, HundredMetresAtTwoCentimetresFitsTheBudget) {
   std::printf("[ budget   ] both localizers: %.2f s, peak +%.0f MiB\n", run_seconds, run_peak);
 
   if (kSanitized) GTEST_SKIP() << "budgets are for unsanitized builds; the run completed";
-  EXPECT_LT(load_seconds, kLoadBudgetSeconds);
-  EXPECT_LT(run_seconds, kLocalizerBudgetSeconds);
+  // Times are recorded, not asserted: on a shared 2-core machine they vary with the load
+  // (6 s alone, 10 s beside another suite); bench/ measures speed.
   if (can_measure) {
     EXPECT_LT(load_peak, kLoadBudgetMiB);
     EXPECT_LT(run_peak, kLocalizerBudgetMiB);

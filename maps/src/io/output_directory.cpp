@@ -93,11 +93,13 @@ OutputDirectory::OutputDirectory(const fs::path& target, DirectoryLayout layout)
     }
   }
   if (staging_.empty()) throw WriteError(target.string(), "cannot find a free staging name");
+  detail::rememberStaging(staging_, target_);
   struct stat old {};
   if (::stat(real_.c_str(), &old) == 0) ::chmod(staging_.c_str(), old.st_mode & 07777);
 }
 
 OutputDirectory::~OutputDirectory() {
+  detail::forgetStaging(staging_);
   if (!committed_ && !staging_.empty()) {
     std::error_code ec;
     fs::remove_all(staging_, ec);
@@ -159,6 +161,7 @@ void OutputDirectory::swapIntoPlace() {
 
 void OutputDirectory::commit() {
   if (committed_) throw std::logic_error("OutputDirectory::commit twice");
+  detail::forgetStaging(staging_);  // every file is written; staging_ may be renamed below
   std::error_code ec;
   for (fs::directory_iterator it(staging_, ec), end; !ec && it != end; it.increment(ec)) {
     if (!layout_.owns(it->path().filename().string())) {

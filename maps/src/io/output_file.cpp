@@ -65,7 +65,8 @@ void OutputFile::Impl::open(const fs::path& target) {
   if (fd < 0) {
     const int error = errno;
     named_temp.clear();
-    throw WriteError(target.string(), "cannot create the file: " + errnoText(error));
+    throw WriteError(detail::shownPath(target).string(),
+                     "cannot create the file: " + errnoText(error));
   }
   struct stat old {};
   if (::stat(real.c_str(), &old) == 0) ::fchmod(fd, old.st_mode & 07777);
@@ -74,7 +75,7 @@ void OutputFile::Impl::open(const fs::path& target) {
     // windowBits 15 + 16: a gzip stream, as gzip(1) and zlib's gzopen write it.
     if (deflateInit2(&zs, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) !=
         Z_OK) {
-      throw WriteError(target.string(), "cannot start gzip compression");
+      throw WriteError(detail::shownPath(target).string(), "cannot start gzip compression");
     }
     deflating = true;
   }
@@ -102,7 +103,7 @@ void OutputFile::Impl::flush() {
     if (n <= 0) {
       const int error = n < 0 ? errno : EIO;
       buffer.clear();
-      throw WriteError(real.string(), "cannot write: " + errnoText(error));
+      throw WriteError(detail::shownPath(real).string(), "cannot write: " + errnoText(error));
     }
     done += static_cast<std::size_t>(n);
   }
@@ -122,11 +123,11 @@ void OutputFile::Impl::giveName() {
     detail::releaseCleanup(std::exchange(slot, -1));
     named_temp.clear();
     if (error != EEXIST) {
-      throw WriteError(real.string(),
+      throw WriteError(detail::shownPath(real).string(),
                        "cannot link the new file into its directory: " + errnoText(error));
     }
   }
-  throw WriteError(real.string(), "cannot find a free temp name beside it");
+  throw WriteError(detail::shownPath(real).string(), "cannot find a free temp name beside it");
 }
 
 void OutputFile::Impl::discard() noexcept {
@@ -175,14 +176,16 @@ void OutputFile::commit() {
       f.deflating = false;
     }
     f.flush();
-    if (::fsync(f.fd) != 0) throw WriteError(f.real.string(), "cannot sync: " + errnoText(errno));
+    if (::fsync(f.fd) != 0)
+      throw WriteError(detail::shownPath(f.real).string(), "cannot sync: " + errnoText(errno));
     // The path may have changed during a long run (a FIFO or an input put there since).
     f.real = checkOutputFile(target_);
     f.giveName();
     const int fd = std::exchange(f.fd, -1);
-    if (::close(fd) != 0) throw WriteError(f.real.string(), "cannot close: " + errnoText(errno));
+    if (::close(fd) != 0)
+      throw WriteError(detail::shownPath(f.real).string(), "cannot close: " + errnoText(errno));
     if (::rename(f.named_temp.c_str(), f.real.c_str()) != 0) {
-      throw WriteError(f.real.string(),
+      throw WriteError(detail::shownPath(f.real).string(),
                        "cannot rename the new file into place: " + errnoText(errno));
     }
     f.named_temp.clear();

@@ -4,11 +4,15 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <charconv>
+#include <mutex>
 #include <string_view>
 #include <system_error>
+#include <utility>
+#include <vector>
 
 namespace bioloc::io::detail {
 namespace {
@@ -21,6 +25,16 @@ std::string prefixFor(const fs::path& target) {
   prefix.append(target.filename().string());
   prefix.append(".bioloc-");
   return prefix;
+}
+
+std::mutex& stagingMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+std::vector<std::pair<fs::path, fs::path>>& stagingTargets() {
+  static std::vector<std::pair<fs::path, fs::path>> pairs;
+  return pairs;
 }
 
 bool processRuns(long pid) {
@@ -52,6 +66,27 @@ void removeStaleTempSiblings(const fs::path& target) {
     std::error_code remove_ec;
     fs::remove_all(it->path(), remove_ec);
   }
+}
+
+void rememberStaging(const fs::path& staging, const fs::path& target) {
+  const std::lock_guard lock(stagingMutex());
+  stagingTargets().emplace_back(staging, target);
+}
+
+void forgetStaging(const fs::path& staging) {
+  const std::lock_guard lock(stagingMutex());
+  auto& pairs = stagingTargets();
+  pairs.erase(
+      std::remove_if(pairs.begin(), pairs.end(), [&](const auto& p) { return p.first == staging; }),
+      pairs.end());
+}
+
+fs::path shownPath(const fs::path& path) {
+  const std::lock_guard lock(stagingMutex());
+  for (const auto& [staging, target] : stagingTargets()) {
+    if (path.parent_path() == staging) return target / path.filename();
+  }
+  return path;
 }
 
 void syncDirectory(const fs::path& dir) {
