@@ -23,12 +23,12 @@ bioloc_add_test_suite(test_core core bioloc_core)
 bioloc_add_test_suite(test_posecell core/posecell bioloc_core)
 bioloc_add_test_suite(test_mcl core/mcl bioloc_core)
 bioloc_add_test_suite(test_viewcells core/viewcells bioloc_core)
-bioloc_add_test_suite(test_maps maps bioloc_maps)
+bioloc_add_test_suite(test_maps maps bioloc_maps octomap)
 bioloc_add_test_suite(test_io io bioloc_maps ZLIB::ZLIB)
 bioloc_add_test_suite(test_frontend frontend bioloc_frontend)
 bioloc_add_test_suite(test_landmarks frontend/landmarks bioloc_frontend)
 bioloc_add_test_suite(test_sim sim bioloc_frontend)
-bioloc_add_test_suite(test_apps apps bioloc_frontend nlohmann_json::nlohmann_json)
+bioloc_add_test_suite(test_apps apps bioloc_frontend nlohmann_json::nlohmann_json ZLIB::ZLIB)
 bioloc_add_test_suite(test_robustness robustness bioloc_frontend)
 if(TARGET test_apps)
   add_dependencies(test_apps bioloc)
@@ -46,4 +46,14 @@ endif()
 option(BIOLOC_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 if(BIOLOC_BUILD_FUZZERS)
   add_subdirectory(fuzz)
+endif()
+
+# The installed CMake package works for an outside project (examples/embed).
+if(BIOLOC_INSTALL AND BIOLOC_BUILD_APPS)
+  add_test(NAME InstallAndConsume
+           COMMAND ${CMAKE_COMMAND} -DBIOLOC_BUILD=${PROJECT_BINARY_DIR}
+                   -DBIOLOC_SOURCE=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install-and-consume
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_consume.cmake)
+  set_tests_properties(InstallAndConsume PROPERTIES TIMEOUT 900)
 endif()

@@ -37,7 +37,8 @@ void requireInRange(std::string_view key, double value, const ParameterRange& ra
   if (range.contains(value)) return;
   std::string what = std::string(key) + " = " + formatParameterValue(value) +
                      " is outside its valid range " + range.text();
-  if (!unit.empty()) what += " " + std::string(unit);
+  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on " " + std::string.
+  if (!unit.empty()) what.append(" ").append(unit);
   throw ParameterError(std::string(key), what);
 }
 

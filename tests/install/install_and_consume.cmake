@@ -1,0 +1,39 @@
+# ctest InstallAndConsume: installs bioloc into a fresh prefix, builds examples/embed (an
+# outside project: find_package(bioloc CONFIG REQUIRED)) against it, runs it on a bundled
+# case and checks that it localizes; also that the installed CLI starts.
+# Variables: BIOLOC_BUILD (build tree), BIOLOC_SOURCE (source tree), WORK (scratch dir).
+function(run_step what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+  set(step_output "${out}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE ${WORK})
+set(prefix ${WORK}/prefix)
+run_step("cmake --install" ${CMAKE_COMMAND} --install ${BIOLOC_BUILD} --prefix ${prefix})
+foreach(required include/bioloc/core/localizer.hpp lib/cmake/bioloc/bioloc-config.cmake
+                 lib/cmake/bioloc/bioloc-config-version.cmake bin/bioloc
+                 share/bioloc/scripts/plot_compare.py)
+  if(NOT EXISTS ${prefix}/${required})
+    message(FATAL_ERROR "the install lacks ${required}")
+  endif()
+endforeach()
+run_step("the installed bioloc" ${prefix}/bin/bioloc --version)
+
+# The consumer sets no C++ standard and no include paths: the package must carry both.
+run_step("configuring examples/embed" ${CMAKE_COMMAND} -S ${BIOLOC_SOURCE}/examples/embed
+         -B ${WORK}/build -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix})
+run_step("building examples/embed" ${CMAKE_COMMAND} --build ${WORK}/build)
+set(case ${BIOLOC_SOURCE}/data/sim-maze-global)
+run_step("running bioloc_embed" ${WORK}/build/bioloc_embed ${case}/map.yaml ${case}/run.log
+         ${case}/groundtruth.tum)
+message(STATUS "${step_output}")
+if(NOT step_output MATCHES "mean error ([0-9.]+) m")
+  message(FATAL_ERROR "bioloc_embed printed no error figure:\n${step_output}")
+endif()
+if(CMAKE_MATCH_1 GREATER 0.05)
+  message(FATAL_ERROR "bioloc_embed localized with a mean error of ${CMAKE_MATCH_1} m (> 0.05)")
+endif()
+file(REMOVE_RECURSE ${WORK})
