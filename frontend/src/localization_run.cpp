@@ -9,12 +9,9 @@
 
 #include "bioloc/core/error.hpp"
 #include "bioloc/core/localization_driver.hpp"
-#include "bioloc/core/mcl/mcl_localizer.hpp"
 #include "bioloc/core/posecell/pose_cell_localizer.hpp"
 #include "bioloc/frontend/carmen_reader.hpp"
-#include "bioloc/frontend/landmark_mapping.hpp"
-#include "bioloc/frontend/landmarks/corner_extractor.hpp"
-#include "bioloc/maps/likelihood_grid_builder.hpp"
+#include "bioloc/frontend/localizer_factory.hpp"
 
 namespace bioloc {
 namespace {
@@ -23,53 +20,6 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-// The grids and the localizer of one run; the localizer holds references into the grids.
-struct LocalizerSetup {
-  LikelihoodGrid field;
-  LikelihoodGrid observation;  // pose cells in the paper preset only
-  Grid2D<std::uint8_t> free_mask;
-  std::unique_ptr<Localizer> localizer;
-  PoseCellLocalizer* posecell = nullptr;
-  UpdateGate gate;
-};
-
-std::unique_ptr<LocalizerSetup> makeLocalizer(const OccupancyGrid& map,
-                                              const LocalizationRunOptions& options) {
-  auto s = std::make_unique<LocalizerSetup>();
-  s->free_mask = map.freeMask();
-  if (options.method == LocalizationMethod::Mcl) {
-    const MclParams& p = options.config.mcl;
-    s->field = buildLikelihoodField(map, {p.sigma_hit, p.likelihood_max_dist});
-    s->localizer = std::make_unique<MclLocalizer>(s->field, s->free_mask, p);
-    s->gate = {p.update_min_d, p.update_min_a};
-  } else {
-    const PoseCellSetup& p = options.config.posecell;
-    s->field = buildLikelihoodField(map, p.field);
-    const LikelihoodGrid* observation = &s->field;
-    if (p.observation == PoseCellObservation::OccupancyMax) {
-      s->observation = buildOccupancyMaxGrid(map);
-      observation = &s->observation;
-    }
-    auto loc = std::make_unique<PoseCellLocalizer>(*observation, s->field, s->free_mask, p.network);
-    if (options.landmarks && p.viewcells.enabled) {
-      const std::vector<StoredViewCell> cells = readLandmarksFile(*options.landmarks);
-      std::shared_ptr<ViewCells> store;
-      try {
-        store = makeViewCellStore(cells, p.viewcells);
-      } catch (const std::invalid_argument& e) {
-        // e.g. more corners per cell than this configuration's max_corners allows
-        throw InputError(options.landmarks->string(), e.what());
-      }
-      loc->attachViewCells(std::make_unique<ViewCellRelocalizer>(
-          std::move(store), std::make_shared<CornerExtractor>(p.viewcells), p.viewcells));
-    }
-    s->posecell = loc.get();
-    s->localizer = std::move(loc);
-    s->gate = p.gate;
-  }
-  return s;
 }
 
 // The run's filter on laser messages: one stream only, the others counted.
@@ -131,12 +81,6 @@ LaserChoice parseLaserChoice(const std::string& name) {
   throw ConfigError("unknown laser '" + name + "' (expected auto, FLASER, RLASER or ROBOTLASER1)");
 }
 
-LocalizationMethod parseLocalizationMethod(const std::string& name) {
-  if (name == "posecell") return LocalizationMethod::PoseCell;
-  if (name == "mcl") return LocalizationMethod::Mcl;
-  throw ConfigError("unknown method '" + name + "' (expected posecell or mcl)");
-}
-
 LocalizationRunResult runLocalization(const OccupancyGrid& map, const std::filesystem::path& log,
                                       const LocalizationRunOptions& options) {
   const auto start = Clock::now();
@@ -145,7 +89,8 @@ LocalizationRunResult runLocalization(const OccupancyGrid& map, const std::files
   if (map.count(Occupancy::Free) == 0) {
     throw InputError("map", "has no free cell to localize in");
   }
-  std::unique_ptr<LocalizerSetup> setup = makeLocalizer(map, options);
+  std::unique_ptr<OwnedLocalizer> setup =
+      makeLocalizer(map, options.method, options.config, options.landmarks);
   if (options.initial_pose) {
     setup->localizer->initializeGaussian(*options.initial_pose, options.initial_sigma[0],
                                          options.initial_sigma[1]);

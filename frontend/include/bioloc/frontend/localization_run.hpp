@@ -11,15 +11,10 @@
 #include "bioloc/core/viewcells/view_cell_relocalizer.hpp"
 #include "bioloc/frontend/carmen_messages.hpp"
 #include "bioloc/frontend/localization_config.hpp"
+#include "bioloc/frontend/localizer_factory.hpp"
 #include "bioloc/maps/occupancy_grid.hpp"
 
 namespace bioloc {
-
-/// @brief Which localizer a run uses.
-enum class LocalizationMethod { PoseCell, Mcl };
-
-/// @brief Parses "posecell" or "mcl"; throws ConfigError otherwise.
-LocalizationMethod parseLocalizationMethod(const std::string& name);
 
 /// @brief Which laser messages of a CARMEN log a run feeds to the localizer. A log may hold
 /// several streams (FLASER and ROBOTLASER1 of the same laser, or a rear RLASER); feeding
