@@ -24,6 +24,7 @@ option(BIOLOC_BUILD_APPS "Build the bioloc command-line tool" ${PROJECT_IS_TOP_L
 option(BIOLOC_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
 option(BIOLOC_BUILD_BENCH "Build the Google Benchmark suites" ${PROJECT_IS_TOP_LEVEL})
 option(BIOLOC_WARNINGS_AS_ERRORS "Treat warnings in bioloc's own targets as errors (CI)" OFF)
+option(BIOLOC_BUILD_PYTHON "Build the Python module bioloc (pybind11)" ${PROJECT_IS_TOP_LEVEL})
 option(BIOLOC_INSTALL "Generate the install rules and the CMake package" ${PROJECT_IS_TOP_LEVEL})
 # Shared libraries keep PCL, OctoMap, yaml-cpp and zlib private to bioloc: a consumer of the
 # installed package needs only what the public headers include.
@@ -57,6 +58,9 @@ if(BIOLOC_BUILD_FRONTEND)
 endif()
 if(BIOLOC_BUILD_APPS)
   add_subdirectory(apps)
+endif()
+if(BIOLOC_BUILD_PYTHON AND BIOLOC_BUILD_FRONTEND)
+  add_subdirectory(python)
 endif()
 
 if(BIOLOC_BUILD_TESTS)

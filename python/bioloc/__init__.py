@@ -1,0 +1,43 @@
+"""bioloc: global localization of a mobile robot on a 2D map from LiDAR.
+
+Python bindings of the C++ library bioloc (pose-cell network and MCL localizers, CARMEN
+logs, ROS/OctoMap maps, the evaluator). Arrays go in and out as numpy arrays; the runs and
+updates release the GIL.
+
+- Map.load(path, z_min=None, z_max=None): a ROS map YAML or an OctoMap height band.
+- Localizer(map, method="posecell", ...): a localizer fed one scan at a time.
+- localize_log(map, log_path, ...): a whole run over a CARMEN log, like `bioloc localize`.
+- read_log(path): the laser messages of a CARMEN log.
+- evaluate(estimate, groundtruth, meta=None): the report of `bioloc evaluate --json`.
+- InputError, ConfigError: the library's errors (both ValueErrors), with the CLI's messages.
+"""
+
+from ._core import (
+    ConfigError,
+    Estimate,
+    InputError,
+    Localizer,
+    Map,
+    evaluate,
+    localize_log,
+    read_log,
+    relative_motion,
+)
+
+#: The numpy dtype of the trajectories localize_log returns and evaluate accepts.
+import numpy as _np
+
+TRAJECTORY_DTYPE = _np.dtype([("stamp", "<f8"), ("x", "<f8"), ("y", "<f8"), ("yaw", "<f8")])
+
+__all__ = [
+    "ConfigError",
+    "Estimate",
+    "InputError",
+    "Localizer",
+    "Map",
+    "TRAJECTORY_DTYPE",
+    "evaluate",
+    "localize_log",
+    "read_log",
+    "relative_motion",
+]

@@ -1,0 +1,58 @@
+// bioloc.localize_log: one localization run over a CARMEN log, as `bioloc localize` does.
+#include <tbb/global_control.h>
+
+#include <memory>
+
+#include "bioloc/core/error.hpp"
+#include "bioloc/frontend/localization_run.hpp"
+#include "bioloc/frontend/tum_io.hpp"
+#include "bioloc/maps/occupancy_grid.hpp"
+#include "common.hpp"
+
+namespace bioloc::python {
+
+void registerRun(py::module_& m) {
+  m.def(
+      "localize_log",
+      [](const std::shared_ptr<OccupancyGrid>& map, const py::object& log,
+         const std::string& method, const std::optional<std::array<double, 3>>& initial_pose,
+         const std::array<double, 2>& initial_sigma, const py::object& landmarks,
+         const py::object& config, const std::string& preset, int threads,
+         const std::optional<std::uint64_t>& seed, const std::string& laser) {
+        if (!map) throw ConfigError("map must be a bioloc.Map");
+        LocalizationRunOptions run;
+        run.method = parseLocalizationMethod(method);
+        run.config = configFromPython(config, preset, seed);
+        if (initial_pose) run.initial_pose = poseOf(*initial_pose);
+        run.initial_sigma = initial_sigma;
+        if (!landmarks.is_none()) run.landmarks = pathOf(landmarks);
+        run.laser = parseLaserChoice(laser);
+        const std::string log_path = pathOf(log);
+        Trajectory trajectory;
+        {
+          py::gil_scoped_release release;
+          std::unique_ptr<tbb::global_control> control;
+          if (threads > 0) {
+            control = std::make_unique<tbb::global_control>(
+                tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+          }
+          LocalizationRunResult r = runLocalization(*map, log_path, run);
+          sortByStampWarning(r.trajectory);
+          trajectory = std::move(r.trajectory);
+        }
+        return trajectoryToNumpy(trajectory);
+      },
+      py::arg("map"), py::arg("log_path"), py::arg("method") = "posecell",
+      py::arg("initial_pose") = py::none(),
+      py::arg("initial_sigma") = std::array<double, 2>{0.3, 0.2}, py::arg("landmarks") = py::none(),
+      py::arg("config") = py::none(), py::arg("preset") = "default", py::arg("threads") = 0,
+      py::arg("seed") = 0, py::arg("laser") = "auto",
+      "Localize along a CARMEN log on map, like `bioloc localize`: returns one pose per laser\n"
+      "message as a numpy structured array (stamp, x, y, yaw; float64) in stamp order, the\n"
+      "poses the CLI writes. initial_pose (x, y, yaw) with initial_sigma (sxy, syaw); None:\n"
+      "global localization. landmarks: a landmarks file for the pose cells' view cells (None:\n"
+      "none). config/preset/seed as for Localizer; threads > 0 caps TBB during the run;\n"
+      "laser: auto, FLASER, RLASER or ROBOTLASER1.");
+}
+
+}  // namespace bioloc::python
