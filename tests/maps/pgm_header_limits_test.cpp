@@ -116,7 +116,22 @@ TEST(PgmHeaderLimits, ARasterLongerThanTheHeaderSaysIsRefusedBeforeReadingIt) {
   EXPECT_EQ(readUnderMemoryLimit(path, std::uint64_t{64} << 20), kInputErrorNamingTheFile);
 }
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
 TEST(PgmHeaderLimits, RunningOutOfMemoryWithinTheLimitNamesTheFile) {
+  // A sanitizer's allocator aborts on an address-space limit instead of failing the
+  // allocation, so there is no std::bad_alloc to turn into an error.
+  if (kSanitized) GTEST_SKIP() << "address-space limits abort sanitizer allocators";
   // 11000 x 11000 is within the 2^27-cell limit, but not within 64 MiB of headroom.
   const fs::path dir = test::freshTestDir();
   const fs::path path = sparsePgm(dir, "big.pgm", 11000, 11000);
