@@ -16,6 +16,7 @@
 #include "bioloc/core/error.hpp"
 #include "bioloc/maps/pgm_io.hpp"
 #include "maps/map_test_support.hpp"
+#include "support/sanitizer_build.hpp"
 
 namespace bioloc {
 namespace {
@@ -116,17 +117,7 @@ TEST(PgmHeaderLimits, ARasterLongerThanTheHeaderSaysIsRefusedBeforeReadingIt) {
   EXPECT_EQ(readUnderMemoryLimit(path, std::uint64_t{64} << 20), kInputErrorNamingTheFile);
 }
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
+using test::kSanitized;
 
 TEST(PgmHeaderLimits, RunningOutOfMemoryWithinTheLimitNamesTheFile) {
   // A sanitizer's allocator aborts on an address-space limit instead of failing the

@@ -18,21 +18,12 @@
 #include "bioloc/maps/pgm_io.hpp"
 #include "bioloc/maps/ros_map_io.hpp"
 #include "robustness_support.hpp"
+#include "support/sanitizer_build.hpp"
 
 namespace bioloc::robustness {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
+using test::kSanitized;
 
 // The budget for loading the map (YAML + 25 MB PGM) and building its likelihood field:
 // the grid (1 byte per cell), the field (4 bytes per cell) and the distance transform's
