@@ -42,4 +42,11 @@ void requireInRange(std::string_view key, double value, const ParameterRange& ra
   throw ParameterError(std::string(key), what);
 }
 
+void ParameterSection::operator()(std::string_view key, double value, const ParameterRange& range,
+                                  std::string_view unit) const {
+  std::string full(name);
+  full.append(".").append(key);
+  requireInRange(full, value, range, unit);
+}
+
 }  // namespace bioloc

@@ -29,9 +29,7 @@ constexpr ParameterRange kRecoveryAlpha{0.0, 1.0};
 constexpr ParameterRange kUpdateMinD{0.0, 100.0};
 constexpr ParameterRange kUpdateMinA{0.0, kTwoPi};
 
-void check(const char* name, double value, const ParameterRange& range, const char* unit = "") {
-  requireInRange(std::string("mcl.") + name, value, range, unit);
-}
+constexpr ParameterSection check{"mcl"};
 
 }  // namespace
 

@@ -33,9 +33,7 @@ constexpr ParameterRange kRefinementIterations{0.0, 100.0};
 constexpr ParameterRange kRefinementGateXy{0.0, 10.0};
 constexpr ParameterRange kRefinementGateTheta{0.0, kPi};
 
-void check(const char* name, double value, const ParameterRange& range, const char* unit = "") {
-  requireInRange(std::string("posecell.") + name, value, range, unit);
-}
+constexpr ParameterSection check{"posecell"};
 
 }  // namespace
 

@@ -36,9 +36,7 @@ constexpr ParameterRange kTurn{0.0, kTwoPi};
 constexpr ParameterRange kUnitInterval{0.0, 1.0};
 constexpr ParameterRange kMaxInjections{1.0, 100.0};
 
-void check(const char* name, double value, const ParameterRange& range, const char* unit = "") {
-  requireInRange(std::string("viewcells.") + name, value, range, unit);
-}
+constexpr ParameterSection check{"viewcells"};
 
 double count(std::size_t n) { return static_cast<double>(n); }
 

@@ -44,6 +44,15 @@ struct ParameterRange {
 void requireInRange(std::string_view key, double value, const ParameterRange& range,
                     std::string_view unit = "");
 
+/// @brief requireInRange for the keys of one YAML section: with
+/// `constexpr ParameterSection check{"posecell"};`, `check("cell_size_xy", v, range, "m")`
+/// names `posecell.cell_size_xy`.
+struct ParameterSection {
+  std::string_view name;  ///< the section, e.g. "posecell"
+  void operator()(std::string_view key, double value, const ParameterRange& range,
+                  std::string_view unit = "") const;
+};
+
 /// @brief The shortest text that reads back to exactly `value` ("0.1", "1e-06", "nan").
 [[nodiscard]] std::string formatParameterValue(double value);
 
