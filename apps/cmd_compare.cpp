@@ -163,16 +163,16 @@ void registerCompare(CLI::App& app, CommandRegistry& registry) {
     if (!o->landmarks.empty()) o->study.landmarks = o->landmarks;
     if (!o->quiet) {
       // One line per run: each method's progress starts on a line of its own.
-      auto line = std::make_shared<std::unique_ptr<ProgressLine>>();
-      auto current = std::make_shared<std::pair<std::string, int>>();
+      auto line = std::make_shared<ProgressLine>();
+      auto current = std::make_shared<std::pair<std::string, int>>("", -1);
       o->study.progress = [line, current](const std::string& method, int run, int runs,
                                           const RunProgress& p) {
-        if (!*line || current->first != method || current->second != run) {
-          *line = std::make_unique<ProgressLine>();
+        if (current->first != method || current->second != run) {
+          line->restart();
           *current = {method, run};
         }
-        (*line)->show("  %-8s run %d/%d: %zu scans, %.1f s of log in %.1f s", method.c_str(),
-                      run + 1, runs, p.scans, p.log_seconds, p.wall_seconds);
+        line->show("  %-8s run %d/%d: %zu scans, %.1f s of log in %.1f s", method.c_str(), run + 1,
+                   runs, p.scans, p.log_seconds, p.wall_seconds);
       };
     }
     checkFiles(*o);

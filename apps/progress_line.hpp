@@ -41,6 +41,13 @@ class ProgressLine {
     pending_newline_ = false;
   }
 
+  /// @brief Ends the current line and starts a new one whose first show() always prints
+  /// (the next run of a comparison).
+  void restart() {
+    finish();
+    shown_ = false;
+  }
+
   ~ProgressLine() { finish(); }
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
