@@ -11,6 +11,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib
   pybind11-dev python3-dev python3-numpy python3-pytest
+  python3-distributed python3-pandas python3-yaml python3-tqdm python3-psutil
+  librosbag-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev
   clang libclang-rt-dev
 )
 
