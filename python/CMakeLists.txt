@@ -26,10 +26,12 @@ set_target_properties(bioloc_python PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   INSTALL_RPATH "$ORIGIN/../../..")
 
-# The pure-Python part, copied next to the extension whenever it changes.
-file(GLOB bioloc_python_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bioloc/*.py)
-foreach(py ${bioloc_python_files})
-  get_filename_component(name ${py} NAME)
+# The pure-Python part (the package and its subpackages, e.g. bioloc/study/), copied next to
+# the extension whenever it changes.
+file(GLOB_RECURSE bioloc_python_files CONFIGURE_DEPENDS
+     RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/bioloc ${CMAKE_CURRENT_SOURCE_DIR}/bioloc/*.py)
+foreach(name ${bioloc_python_files})
+  set(py ${CMAKE_CURRENT_SOURCE_DIR}/bioloc/${name})
   add_custom_command(OUTPUT ${bioloc_python_package_dir}/${name}
                      COMMAND ${CMAKE_COMMAND} -E copy_if_different ${py}
                              ${bioloc_python_package_dir}/${name}
@@ -38,11 +40,17 @@ foreach(py ${bioloc_python_files})
 endforeach()
 add_custom_target(bioloc_python_files ALL DEPENDS ${bioloc_python_copies})
 add_dependencies(bioloc_python bioloc_python_files)
+# bioloc.version, hashed into the run ids of bioloc.study.
+target_compile_definitions(bioloc_python PRIVATE BIOLOC_VERSION="${PROJECT_VERSION}")
 
 if(BIOLOC_INSTALL)
   set(bioloc_python_install_dir ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/bioloc)
   install(TARGETS bioloc_python LIBRARY DESTINATION ${bioloc_python_install_dir})
-  install(FILES ${bioloc_python_files} DESTINATION ${bioloc_python_install_dir})
+  foreach(name ${bioloc_python_files})
+    get_filename_component(subdir ${name} DIRECTORY)
+    install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/bioloc/${name}
+            DESTINATION ${bioloc_python_install_dir}/${subdir})
+  endforeach()
 endif()
 
 if(BIOLOC_BUILD_TESTS AND BIOLOC_BUILD_APPS)

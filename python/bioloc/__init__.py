@@ -23,6 +23,7 @@ from ._core import (
     read_log,
     relative_motion,
 )
+from ._core import config_yaml, run_localization, version as __version__  # bioloc.study
 
 #: The numpy dtype of the trajectories localize_log returns and evaluate accepts.
 import numpy as _np

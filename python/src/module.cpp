@@ -1,6 +1,8 @@
 // The extension module bioloc._core; the package bioloc re-exports its names.
 #include "common.hpp"
 
+namespace bioloc::python { void registerStudyRun(py::module_& m); }  // study_run.cpp
+
 PYBIND11_MODULE(_core, m) {
   namespace bp = bioloc::python;
   m.doc() =
@@ -13,4 +15,5 @@ PYBIND11_MODULE(_core, m) {
   bp::registerLogs(m);
   bp::registerRun(m);
   bp::registerEvaluate(m);
+  bp::registerStudyRun(m);
 }

@@ -1,0 +1,122 @@
+"""One run as one Dask task: what a worker executes. It knows the library, not Dask.
+
+The task gets plain data (paths, the method, the parameters, the seed), runs the
+localizer through the Python module with one thread, writes the estimate as TUM and
+scores that file, as `bioloc compare` does, and returns one table row. Anything the run
+raises becomes a `failed` row with its one-line error, so a bad run never stops a study.
+"""
+
+from __future__ import annotations
+
+import os
+import resource
+import shutil
+import socket
+import tempfile
+import time
+from collections import OrderedDict
+from math import cos, sin
+from pathlib import Path
+
+from .table import metrics_from_evaluation
+
+_maps: "OrderedDict[str, object]" = OrderedDict()
+_MAPS_KEPT = 4
+
+
+def _map(path: Path, digest: str):
+    import bioloc
+
+    key = f"{digest}:{path}"
+    if key in _maps:
+        _maps.move_to_end(key)
+    else:
+        _maps[key] = bioloc.Map.load(path)
+        while len(_maps) > _MAPS_KEPT:
+            _maps.popitem(last=False)
+    return _maps[key]
+
+
+def _shipped_case(digest: str, files: dict[str, bytes]) -> Path:
+    """The worker's own copy of a case sent as bytes, written once per worker host."""
+    base = Path(tempfile.gettempdir()) / f"bioloc-study-cases-{os.getuid()}"
+    final = base / digest
+    if final.is_dir():
+        return final
+    base.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{digest[:12]}-", dir=base))
+    for name, data in files.items():
+        (tmp / name).write_bytes(data)
+    try:
+        os.rename(tmp, final)
+    except OSError:
+        # Another worker on this host got there first; its copy is the same bytes.
+        shutil.rmtree(tmp, ignore_errors=True)
+    return final
+
+
+def write_tum(path: Path, trajectory) -> None:
+    """The estimate as `bioloc localize` writes it (frontend writeTum: %.6f positions, the
+    yaw as a quaternion with %.9f), so scoring the file gives the CLI's numbers."""
+    lines = ["# timestamp x y z qx qy qz qw\n"]
+    for p in trajectory:
+        yaw = float(p["yaw"])
+        lines.append("%.6f %.6f %.6f 0 0 0 %.9f %.9f\n"
+                     % (p["stamp"], p["x"], p["y"], sin(yaw / 2.0), cos(yaw / 2.0)))
+    with open(path, "w") as f:
+        f.writelines(lines)
+
+
+def one_line(error: BaseException) -> str:
+    """An exception as one line: the library's own message, or its type and message."""
+    import bioloc
+
+    text = " ".join(str(error).split()) or type(error).__name__
+    if isinstance(error, (bioloc.InputError, bioloc.ConfigError)):
+        return text
+    return f"{type(error).__name__}: {text}"
+
+
+def execute(task: dict, shipped: dict[str, bytes] | None = None) -> dict:
+    """Run one planned run; returns its row (metrics and cost), or a failed row."""
+    import bioloc
+
+    start = time.perf_counter()
+    row = dict(task["row"])
+    case = task["case"]
+    try:
+        root = _shipped_case(case["digest"], shipped) if shipped else Path(case["root"])
+        files = {name: root / name for name in case["files"]} if shipped else {
+            name: Path(p) for name, p in case["files"].items()}
+        landmarks = files.get("landmarks.txt")
+        result = bioloc.run_localization(
+            _map(files["map.yaml"], case["digest"]), files[case["log"]],
+            method=task["algorithm"],
+            initial_pose=case["initial_pose"], initial_sigma=case["initial_sigma"],
+            landmarks=landmarks, config=task["config"] or None, preset=task["preset"],
+            threads=1, seed=task["seed"], laser=case["laser"])
+        with tempfile.TemporaryDirectory(prefix="bioloc-run-") as tmp:
+            estimate = Path(tmp) / "estimate.tum"
+            write_tum(estimate, result["trajectory"])
+            ev = bioloc.evaluate(estimate, files["groundtruth.tum"], files["meta.json"],
+                                 **task["evaluation"])
+        row["status"] = "ok"
+        row["error"] = None
+        row.update(metrics_from_evaluation(ev))
+        for k in ("scans", "updates", "reinitializations", "view_cells",
+                  "landmark_recognitions", "injections"):
+            row[k] = result[k]
+        updates = result["updates"]
+        row["ms_per_update"] = 1e3 * result["update_s"] / updates if updates else 0.0
+        row["scans_per_s"] = result["scans"] / result["wall_s"] if result["wall_s"] > 0 else 0.0
+        row["wall_s"] = result["wall_s"]
+        row["setup_s"] = result["setup_s"]
+        row["update_s"] = result["update_s"]
+    except Exception as e:  # noqa: BLE001 - every failure becomes a row, by design
+        row["status"] = "failed"
+        row["error"] = one_line(e)
+    row["task_s"] = time.perf_counter() - start
+    # ru_maxrss is in KiB on Linux: the worker process's peak so far, this run included.
+    row["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    row["worker"] = f"{socket.gethostname()}:{os.getpid()}"
+    return row

@@ -1,0 +1,93 @@
+// What the study engine (bioloc.study) needs beyond localize_log: a run together with its
+// costs (the counts and timings `bioloc compare` reports), the effective parameters of a
+// configuration (to validate a spec's overrides before any run and to hash them into run
+// ids), and the library's version.
+#include <tbb/global_control.h>
+
+#include <memory>
+
+#include "bioloc/core/error.hpp"
+#include "bioloc/frontend/localization_run.hpp"
+#include "bioloc/frontend/tum_io.hpp"
+#include "bioloc/maps/occupancy_grid.hpp"
+#include "common.hpp"
+
+#ifndef BIOLOC_VERSION
+#error "BIOLOC_VERSION must be defined by the build (python/CMakeLists.txt)"
+#endif
+
+namespace bioloc::python {
+
+void registerStudyRun(py::module_& m);  // called by module.cpp
+
+void registerStudyRun(py::module_& m) {
+  m.attr("version") = BIOLOC_VERSION;
+
+  m.def(
+      "run_localization",
+      [](const std::shared_ptr<OccupancyGrid>& map, const py::object& log,
+         const std::string& method, const std::optional<std::array<double, 3>>& initial_pose,
+         const std::array<double, 2>& initial_sigma, const py::object& landmarks,
+         const py::object& config, const std::string& preset, int threads,
+         const std::optional<std::uint64_t>& seed, const std::string& laser) {
+        if (!map) throw ConfigError("map must be a bioloc.Map");
+        LocalizationRunOptions run;
+        run.method = parseLocalizationMethod(method);
+        run.config = configFromPython(config, preset, seed);
+        if (initial_pose) run.initial_pose = poseOf(*initial_pose);
+        run.initial_sigma = initial_sigma;
+        if (!landmarks.is_none()) run.landmarks = pathOf(landmarks);
+        run.laser = parseLaserChoice(laser);
+        const std::string log_path = pathOf(log);
+        LocalizationRunResult r;
+        {
+          py::gil_scoped_release release;
+          std::unique_ptr<tbb::global_control> control;
+          if (threads > 0) {
+            control = std::make_unique<tbb::global_control>(
+                tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+          }
+          r = runLocalization(*map, log_path, run);
+          sortByStampWarning(r.trajectory);
+        }
+        py::dict out;
+        out["trajectory"] = trajectoryToNumpy(r.trajectory);
+        out["scans"] = r.scans;
+        out["updates"] = r.updates;
+        out["odometry_messages"] = r.odometry_messages;
+        out["wall_s"] = r.wall_seconds;
+        out["setup_s"] = r.setup_seconds;
+        out["update_s"] = r.update_seconds;
+        out["reinitializations"] = r.reinitializations;
+        out["skipped_laser_messages"] = r.skipped_laser_messages;
+        out["view_cells"] = r.view_cells;
+        out["landmark_extractions"] = r.view_cell_stats.extractions;
+        out["landmark_recognitions"] = r.view_cell_stats.recognitions;
+        out["injections"] = r.view_cell_stats.injections;
+        return out;
+      },
+      py::arg("map"), py::arg("log_path"), py::arg("method") = "posecell",
+      py::arg("initial_pose") = py::none(),
+      py::arg("initial_sigma") = std::array<double, 2>{0.3, 0.2}, py::arg("landmarks") = py::none(),
+      py::arg("config") = py::none(), py::arg("preset") = "default", py::arg("threads") = 0,
+      py::arg("seed") = 0, py::arg("laser") = "auto",
+      "The run localize_log makes (same arguments, same poses), with its costs: a dict with\n"
+      "trajectory (the structured array localize_log returns), scans, updates,\n"
+      "odometry_messages, wall_s (whole run, reading the log included), setup_s (grids and\n"
+      "initialization), update_s (inside the localizer's updates), reinitializations,\n"
+      "skipped_laser_messages, view_cells, landmark_extractions, landmark_recognitions and\n"
+      "injections: the figures `bioloc compare` writes into results.json.");
+
+  m.def(
+      "config_yaml",
+      [](const py::object& config, const std::string& preset) {
+        return configToYaml(configFromPython(config, preset, std::nullopt));
+      },
+      py::arg("config") = py::none(), py::arg("preset") = "default",
+      "The whole configuration a preset plus config (None, a dict of sections or a YAML\n"
+      "path) gives, as the YAML `bioloc localize --dump-config` prints. Raises ConfigError for\n"
+      "an unknown preset and InputError (naming `config` and the key as section.key) for an\n"
+      "unknown parameter or a value out of its range, without running anything.");
+}
+
+}  // namespace bioloc::python
