@@ -56,11 +56,20 @@ endif()
 if(BIOLOC_BUILD_TESTS AND BIOLOC_BUILD_APPS)
   enable_testing()
   # pytest exits with 5 when it collected no test: that is a failure too (any non-zero is).
+  set(bioloc_python_test_env
+      "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};BIOLOC_CLI=$<TARGET_FILE:bioloc>;BIOLOC_DATA_DIR=${PROJECT_SOURCE_DIR}/data;PYTHONDONTWRITEBYTECODE=1")
   add_test(NAME python_module
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
-                   ${CMAKE_CURRENT_SOURCE_DIR}/tests
+                   --ignore-glob=*/test_study*.py ${CMAKE_CURRENT_SOURCE_DIR}/tests
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(python_module PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};BIOLOC_CLI=$<TARGET_FILE:bioloc>;BIOLOC_DATA_DIR=${PROJECT_SOURCE_DIR}/data;PYTHONDONTWRITEBYTECODE=1"
-    TIMEOUT 300)
+  set_tests_properties(python_module PROPERTIES ENVIRONMENT "${bioloc_python_test_env}"
+                                                TIMEOUT 300)
+  # bioloc.study on real Dask clusters (about a minute on 2 busy cores): its own entry, so
+  # its time is visible and bounded on its own.
+  file(GLOB bioloc_study_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_study*.py)
+  add_test(NAME python_study
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${bioloc_study_tests}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(python_study PROPERTIES ENVIRONMENT "${bioloc_python_test_env}"
+                                               TIMEOUT 240)
 endif()

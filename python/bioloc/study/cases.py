@@ -61,7 +61,6 @@ def map_image(map_yaml: Path) -> Path:
 
 
 def _hash_file(h, path: Path) -> None:
-    h.update(path.name.encode() + b"\0")
     with open(path, "rb") as f:
         for block in iter(lambda: f.read(1 << 20), b""):
             h.update(block)

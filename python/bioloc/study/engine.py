@@ -186,7 +186,8 @@ def _execute(plan: Plan, pending: list[PlannedRun], evaluation: dict, output: Pa
                 d = run.case.digest
                 if d not in shipped:
                     data = {n: p.read_bytes() for n, p in run.case.files().items()}
-                    shipped[d] = client.scatter(data, broadcast=True, hash=False)
+                    # In a list: scatter() of a dict would scatter each file on its own.
+                    shipped[d] = client.scatter([data], broadcast=True, hash=False)[0]
         for run in pending:
             task = _task(run, evaluation, plan.parameters)
             # Higher priority first: the workers take the runs in spec order.

@@ -15,7 +15,7 @@ from typing import Any
 
 from .cases import Case
 from .run_id import run_id
-from .spec import METHOD_SECTIONS, MethodEntry, Spec
+from .spec import METHOD_SECTIONS, MethodEntry, Spec, effective_config
 
 
 @dataclass(frozen=True)
@@ -88,7 +88,7 @@ def make_plan(spec: Spec, cases: list[Case]) -> Plan:
                 config = merged_config(method, setting)
                 key = (method.name, repr(setting))
                 if key not in resolved:
-                    resolved[key] = bioloc.config_yaml(config or None, method.preset)
+                    resolved[key] = effective_config(config, method.preset)
                 for seed in spec.seeds:
                     rid = run_id(case_digest=case.digest, global_start=case.global_start,
                                  laser=case.laser, method=method.method,

@@ -117,10 +117,24 @@ _UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG,
                                  _construct_mapping)
 
 
-def _parameter_names() -> dict[str, set[str]]:
+_resolved: dict[str, str] = {}
+
+
+def effective_config(config: dict | None, preset: str = "default") -> str:
+    """bioloc.config_yaml(config, preset), memoized: the library checks a configuration
+    by loading it from a file, so each distinct one is resolved once per process."""
+    import json
+
     import bioloc
 
-    defaults = yaml.safe_load(bioloc.config_yaml())
+    key = json.dumps([config or None, preset], sort_keys=True)
+    if key not in _resolved:
+        _resolved[key] = bioloc.config_yaml(config or None, preset)
+    return _resolved[key]
+
+
+def _parameter_names() -> dict[str, set[str]]:
+    defaults = yaml.safe_load(effective_config(None))
     return {section: set(values) for section, values in defaults.items()}
 
 
@@ -311,7 +325,7 @@ def _method(check: _Checker, raw: Any, index: int, names: dict) -> MethodEntry:
         check.mapping(values, f"{key}.config.{section}", tuple(sorted(names[section])))
         entry.config[section] = dict(values)
     try:
-        bioloc.config_yaml(entry.config or None, entry.preset)
+        effective_config(entry.config, entry.preset)
     except (bioloc.ConfigError, bioloc.InputError) as e:
         _config_error(check, f"{key}.config" if "preset" not in str(e) else f"{key}.preset", e)
     return entry
@@ -344,7 +358,7 @@ def _grid(check: _Checker, raw: Any, names: dict) -> Grid:
                 if isinstance(v, (dict, list)) or v is None:
                     check.fail(f"{key}[{i}]", f"must be a number, boolean or string, not {v!r}")
                 try:
-                    bioloc.config_yaml({section: {param: v}})
+                    effective_config({section: {param: v}})
                 except (bioloc.ConfigError, bioloc.InputError) as e:
                     _config_error(check, f"{key}[{i}]", e)
             if len({repr(v) for v in values}) != len(values):

@@ -37,21 +37,40 @@ def _map(path: Path, digest: str):
     return _maps[key]
 
 
+_verified: set[str] = set()
+
+
 def _shipped_case(digest: str, files: dict[str, bytes]) -> Path:
-    """The worker's own copy of a case sent as bytes, written once per worker host."""
+    """The worker's own copy of a case sent as bytes, written once per worker host and
+    checked against the case's digest once per worker process (a copy left by anything
+    else is replaced, never trusted)."""
+    from .cases import case_digest
+
     base = Path(tempfile.gettempdir()) / f"bioloc-study-cases-{os.getuid()}"
     final = base / digest
-    if final.is_dir():
+    if digest in _verified:
         return final
+    if final.is_dir():
+        if case_digest({n: final / n for n in files if (final / n).is_file()}) == digest \
+                and all((final / n).is_file() for n in files):
+            _verified.add(digest)
+            return final
+        shutil.rmtree(final, ignore_errors=True)
     base.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{digest[:12]}-", dir=base))
-    for name, data in files.items():
-        (tmp / name).write_bytes(data)
     try:
+        for name, data in files.items():
+            (tmp / name).write_bytes(data)
+        if case_digest({n: tmp / n for n in files}) != digest:
+            raise RuntimeError(f"the case files shipped for {digest[:12]} do not match it")
         os.rename(tmp, final)
     except OSError:
-        # Another worker on this host got there first; its copy is the same bytes.
+        # Another worker on this host got there first; it checked its copy the same way.
+        if not final.is_dir():
+            raise
+    finally:
         shutil.rmtree(tmp, ignore_errors=True)
+    _verified.add(digest)
     return final
 
 
@@ -67,14 +86,18 @@ def write_tum(path: Path, trajectory) -> None:
         f.writelines(lines)
 
 
+#: Longest error kept in a row; the table stays readable whatever an exception carries.
+MAX_ERROR = 300
+
+
 def one_line(error: BaseException) -> str:
     """An exception as one line: the library's own message, or its type and message."""
     import bioloc
 
     text = " ".join(str(error).split()) or type(error).__name__
-    if isinstance(error, (bioloc.InputError, bioloc.ConfigError)):
-        return text
-    return f"{type(error).__name__}: {text}"
+    if not isinstance(error, (bioloc.InputError, bioloc.ConfigError)):
+        text = f"{type(error).__name__}: {text}"
+    return text if len(text) <= MAX_ERROR else text[: MAX_ERROR - 3] + "..."
 
 
 def execute(task: dict, shipped: dict[str, bytes] | None = None) -> dict:
@@ -84,6 +107,7 @@ def execute(task: dict, shipped: dict[str, bytes] | None = None) -> dict:
     start = time.perf_counter()
     row = dict(task["row"])
     case = task["case"]
+    root = None
     try:
         root = _shipped_case(case["digest"], shipped) if shipped else Path(case["root"])
         files = {name: root / name for name in case["files"]} if shipped else {
@@ -114,7 +138,9 @@ def execute(task: dict, shipped: dict[str, bytes] | None = None) -> dict:
         row["update_s"] = result["update_s"]
     except Exception as e:  # noqa: BLE001 - every failure becomes a row, by design
         row["status"] = "failed"
-        row["error"] = one_line(e)
+        # Name the case's own files, not this worker's copy of them.
+        row["error"] = one_line(e).replace(str(root), case["root"]) if shipped and root \
+            else one_line(e)
     row["task_s"] = time.perf_counter() - start
     # ru_maxrss is in KiB on Linux: the worker process's peak so far, this run included.
     row["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
