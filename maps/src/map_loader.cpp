@@ -33,10 +33,11 @@ std::vector<std::filesystem::path> mapFiles(const std::filesystem::path& path) {
 OccupancyGrid loadMap(const std::filesystem::path& path, const MapLoadOptions& options) {
   const std::string ext = extensionOf(path);
   if (ext == ".yaml" || ext == ".yml") {
-    if (options.z_min || options.z_max || options.resolution != 0.0) {
+    if (options.z_min || options.z_max || options.resolution != 0.0 ||
+        options.z_reference != ZReference::Absolute) {
       throw InputError(path.string(),
-                       "a height band or slice resolution applies to OctoMap maps (.bt, .ot) "
-                       "only, not to a ROS map");
+                       "a height band, slice resolution or ground reference applies to OctoMap "
+                       "maps (.bt, .ot) only, not to a ROS map");
     }
     return loadRosMap(path);
   }
@@ -46,7 +47,8 @@ OccupancyGrid loadMap(const std::filesystem::path& path, const MapLoadOptions& o
                        "an OctoMap is sliced over a height band: give z_min and z_max "
                        "(--z-min, --z-max, metres in the map's frame)");
     }
-    return loadOctomapSlice(path, {*options.z_min, *options.z_max, options.resolution});
+    return loadOctomapSlice(path, {*options.z_min, *options.z_max, options.resolution,
+                                   options.z_reference, options.ground});
   }
   throw InputError(path.string(), "unknown map format '" + ext +
                                       "': expected a ROS map (.yaml) or an OctoMap (.bt, .ot)");

@@ -10,6 +10,7 @@
 #include "bioloc/core/error.hpp"
 #include "bioloc/maps/map_size_limit.hpp"
 #include "bioloc/maps/octomap_reader.hpp"
+#include "octomap_columns.hpp"
 #include "octomap_tree_dispatch.hpp"
 
 namespace bioloc {
@@ -41,6 +42,7 @@ void checkParams(const OctomapSliceParams& p) {
   if (!std::isfinite(p.resolution) || p.resolution < 0.0) {
     throw ConfigError("the slice resolution must be 0 (the tree's) or a positive number of metres");
   }
+  if (p.z_reference == ZReference::Ground) checkGroundSurfaceParams(p.ground);
 }
 
 template <typename Tree>
@@ -117,11 +119,89 @@ OccupancyGrid slice(const Tree& tree, const OctomapSliceParams& params) {
   return grid;
 }
 
+// Ground reference: the state of each voxel column under its own band.
+Grid2D<Occupancy> groundColumnStates(const detail::OctomapColumns& columns,
+                                     const GroundSurface& ground, const OctomapSliceParams& p) {
+  const double res = columns.resolution;
+  const double tolerance = 1e-6 * res;  // as bandLeaves: a leaf touching a limit is outside
+  Grid2D<Occupancy> states(ground.height.geometry, Occupancy::Unknown);
+  for (int iy = 0; iy < columns.height; ++iy) {
+    for (int ix = 0; ix < columns.width; ++ix) {
+      const float g = ground.height.at(ix, iy);
+      if (std::isnan(g)) continue;  // no ground estimate: unknown
+      if (ground.steep.at(ix, iy) != 0) {
+        states.at(ix, iy) = Occupancy::Occupied;
+        continue;
+      }
+      const double z_min = g + p.z_min, z_max = g + p.z_max;
+      Occupancy s = Occupancy::Unknown;
+      for (const detail::ColumnSpan& span : columns.column(ix, iy)) {
+        if (span.z0 * res < z_max - tolerance && span.z1 * res > z_min + tolerance) {
+          if (span.occupied) {
+            s = Occupancy::Occupied;
+            break;
+          }
+          s = Occupancy::Free;
+        }
+      }
+      states.at(ix, iy) = s;
+    }
+  }
+  return states;
+}
+
+OccupancyGrid groundSlice(const octomap::AbstractOccupancyOcTree& tree,
+                          const OctomapSliceParams& params) {
+  const detail::OctomapColumns columns = detail::octomapColumns(tree);
+  if (columns.width == 0) return {};
+  const GroundSurface ground = detail::groundOfColumns(columns, params.ground);
+  const Grid2D<Occupancy> states = groundColumnStates(columns, ground, params);
+  int x_lo = INT_MAX, y_lo = INT_MAX, x_hi = INT_MIN, y_hi = INT_MIN;
+  for (int iy = 0; iy < columns.height; ++iy) {
+    for (int ix = 0; ix < columns.width; ++ix) {
+      if (states.at(ix, iy) == Occupancy::Unknown) continue;
+      x_lo = std::min(x_lo, ix);
+      y_lo = std::min(y_lo, iy);
+      x_hi = std::max(x_hi, ix + 1);
+      y_hi = std::max(y_hi, iy + 1);
+    }
+  }
+  if (x_lo == INT_MAX) return {};
+  const double res = columns.resolution;
+  const double cell = params.resolution > 0.0 ? params.resolution : res;
+  const double ratio = params.resolution > 0.0 ? res / cell : 1.0;  // cells per voxel
+  checkMapSize((x_hi - x_lo) * ratio + 1.0, (y_hi - y_lo) * ratio + 1.0, "OctoMap slice");
+  GridGeometry g;
+  g.origin_x = (columns.x0 + x_lo) * res;
+  g.origin_y = (columns.y0 + y_lo) * res;
+  g.resolution = cell;
+  g.width = cellSpan(0, x_hi - x_lo, ratio).last + 1;
+  g.height = cellSpan(0, y_hi - y_lo, ratio).last + 1;
+  OccupancyGrid grid(g, Occupancy::Unknown);
+  for (int iy = y_lo; iy < y_hi; ++iy) {
+    for (int ix = x_lo; ix < x_hi; ++ix) {
+      const Occupancy s = states.at(ix, iy);
+      if (s == Occupancy::Unknown) continue;
+      const CellSpan xs = cellSpan(ix - x_lo, 1, ratio);
+      const CellSpan ys = cellSpan(iy - y_lo, 1, ratio);
+      for (int cy = std::max(ys.first, 0); cy <= std::min(ys.last, g.height - 1); ++cy) {
+        for (int cx = std::max(xs.first, 0); cx <= std::min(xs.last, g.width - 1); ++cx) {
+          // Occupied wins over Free, Free over Unknown.
+          if (s == Occupancy::Occupied || grid.at(cx, cy) == Occupancy::Unknown)
+            grid.set(cx, cy, s);
+        }
+      }
+    }
+  }
+  return grid;
+}
+
 }  // namespace
 
 OccupancyGrid sliceOctomap(const octomap::AbstractOccupancyOcTree& tree,
                            const OctomapSliceParams& params) {
   checkParams(params);
+  if (params.z_reference == ZReference::Ground) return groundSlice(tree, params);
   return detail::visitOccupancyTree(tree, [&](const auto& t) { return slice(t, params); });
 }
 
@@ -136,8 +216,10 @@ OccupancyGrid loadOctomapSlice(const std::filesystem::path& path,
     throw InputError(path.string(), e.what());  // e.g. a slice too large: name the file
   }
   if (grid.geometry().size() == 0) {
+    const bool ground = params.z_reference == ZReference::Ground;
     throw InputError(path.string(), "no known voxel lies in the height band [" +
-                                        text(params.z_min) + ", " + text(params.z_max) + "] m");
+                                        text(params.z_min) + ", " + text(params.z_max) + "] m" +
+                                        (ground ? " above the estimated ground" : ""));
   }
   return grid;
 }

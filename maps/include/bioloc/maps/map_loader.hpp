@@ -4,7 +4,9 @@
 #include <optional>
 #include <vector>
 
+#include "bioloc/maps/ground_surface.hpp"
 #include "bioloc/maps/occupancy_grid.hpp"
+#include "bioloc/maps/z_reference.hpp"
 
 namespace bioloc {
 
@@ -13,6 +15,9 @@ struct MapLoadOptions {
   std::optional<double> z_min;  ///< metres: bottom of the height band (OctoMaps; required)
   std::optional<double> z_max;  ///< metres: top of the height band (OctoMaps; required)
   double resolution = 0.0;      ///< metres per cell of an OctoMap slice; 0: the tree's own
+  /// OctoMaps: whether the band is in the map's frame or above the estimated ground.
+  ZReference z_reference = ZReference::Absolute;
+  GroundSurfaceParams ground = {};  ///< OctoMaps with ZReference::Ground: the ground estimate
 };
 
 /// @brief Whether a path names an OctoMap file (extension .bt or .ot).
@@ -26,7 +31,8 @@ std::vector<std::filesystem::path> mapFiles(const std::filesystem::path& path);
 /// @brief Loads a 2D map: a ROS map (.yaml / .yml, see loadRosMap) or a height band of an
 /// OctoMap (.bt / .ot, see loadOctomapSlice).
 /// @throws InputError naming the file: unknown extension, bad file, an OctoMap without a
-/// height band, or a band or resolution given for a ROS map (it would have no effect).
+/// height band, or a band, resolution or ground reference given for a ROS map (it would
+/// have no effect).
 /// ConfigError for an invalid band or resolution.
 OccupancyGrid loadMap(const std::filesystem::path& path, const MapLoadOptions& options = {});
 
