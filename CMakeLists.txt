@@ -54,6 +54,10 @@ if(BIOLOC_BUILD_MAPS)
 endif()
 if(BIOLOC_BUILD_FRONTEND)
   find_package(nlohmann_json 3 REQUIRED)
+  # ROS 1 bags (frontend/src/rosbag_*.cpp): cmake/FindRosbagStorage.cmake says why not Debian's
+  # own package files.
+  list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+  find_package(RosbagStorage REQUIRED)
   add_subdirectory(frontend)
 endif()
 if(BIOLOC_BUILD_APPS)

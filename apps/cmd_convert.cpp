@@ -1,12 +1,15 @@
 // `bioloc convert radish`: a SLAM-corrected Radish CARMEN log becomes a localization case.
+// `bioloc convert bag`: a ROS 1 bag's scans and odometry become a CARMEN log or a case.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
 
+#include "bag_commands.hpp"
 #include "bioloc/core/error.hpp"
 #include "bioloc/frontend/radish_converter.hpp"
+#include "bioloc/frontend/rosbag_conversion.hpp"
 #include "bioloc/io/output_directory.hpp"
 #include "command_files.hpp"
 #include "command_registry.hpp"
@@ -22,11 +25,66 @@ struct ConvertOptions {
   RadishConversionParams params;
 };
 
+struct ConvertBagOptions {
+  BagOptions bag;
+  std::string output;
+  bool force = false;
+};
+
+void registerConvertBag(CLI::App* convert, CommandRegistry& registry) {
+  auto opt = std::make_shared<ConvertBagOptions>();
+  CLI::App* sub = convert->add_subcommand(
+      "bag", "Convert a ROS 1 bag's scans and odometry into a CARMEN log or a case directory");
+  sub->footer(
+      "Pairs each scan with the odometry interpolated at its stamp and writes, in stamp\n"
+      "order, one ROBOTLASER1 line per scan (robot pose = that odometry, laser pose = it\n"
+      "composed with the sensor's mount) and one ODOM line per odometry sample.\n"
+      "OUTPUT ending in .log, .clf, .log.gz or .clf.gz is that CARMEN log; anything else is\n"
+      "a case directory: run.log and meta.json (scenario global). No map is included: put\n"
+      "one in as map.yaml/map.pgm (or build one with `bioloc map`).\n" +
+      bagSourceHelp() +
+      "Examples:\n"
+      "  bioloc info run.bag\n"
+      "  bioloc convert bag run.bag --scan-topic /scan --odom-topic /odom --output run.log\n"
+      "  bioloc convert bag run.bag --cloud-topic /velodyne_points --cloud-z-min 0.2 \\\n"
+      "         --cloud-z-max 1.8 --odom-frame odom --base-frame base_link --output cases/run");
+  sub->add_option("bag", opt->bag.bag, "ROS 1 bag (.bag)")->required()->check(CLI::ExistingFile);
+  sub->add_option("--output", opt->output, "CARMEN log (.log, .clf, .gz) or case directory")
+      ->required();
+  addBagSourceOptions(sub, opt->bag);
+  sub->add_flag("--force", opt->force, "Write into a non-empty output directory");
+  registry.add(sub, [opt] {
+    const BagSource source = opt->bag.checkedSource();
+    CommandFiles files;
+    files.input(opt->bag.bag);
+    if (isCarmenLogPath(opt->output)) {
+      files.output(opt->output);
+    } else {
+      files.outputDirectory(opt->output);
+      io::refuseNonEmptyDirectory(opt->output, opt->force, "--force");
+    }
+    const BagConversionReport r = convertBag(opt->bag.bag, source, opt->output);
+    std::printf("%s %s\n", r.case_directory ? "case" : "log", opt->output.c_str());
+    std::printf("  scans       %zu of %zu paired with odometry, over %.1f s\n", r.bag.scans,
+                r.bag.scan_messages, r.duration);
+    std::printf("  odometry    %zu ODOM lines\n", r.odometry_lines);
+    std::printf("  sensor      frame %s, mount from %s\n",
+                r.bag.sensor_frame.empty() ? "(none)" : r.bag.sensor_frame.c_str(),
+                r.bag.mount_source.c_str());
+    if (r.bag.without_odometry > 0) {
+      std::fprintf(stderr, "bioloc: warning: %zu scans skipped: outside the odometry's time span\n",
+                   r.bag.without_odometry);
+    }
+    return 0;
+  });
+}
+
 }  // namespace
 
 void registerConvert(CLI::App& app, CommandRegistry& registry) {
   CLI::App* convert = app.add_subcommand(
-      "convert", "Turn recorded data sets into bioloc case directories (see `convert radish`)");
+      "convert",
+      "Turn recorded data sets into bioloc case directories (`convert radish`, `convert bag`)");
   convert->require_subcommand(1);
   auto opt = std::make_shared<ConvertOptions>();
   CLI::App* sub = convert->add_subcommand(
@@ -101,6 +159,7 @@ void registerConvert(CLI::App& app, CommandRegistry& registry) {
     }
     return 0;
   });
+  registerConvertBag(convert, registry);
 }
 
 }  // namespace bioloc::cli

@@ -7,3 +7,5 @@ target_link_libraries(bioloc_frontend PUBLIC bioloc_maps bioloc_core
                       PUBLIC nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB yaml-cpp
                       PRIVATE pcl_common pcl_filters pcl_sample_consensus
                               pcl_segmentation)
+# ROS 1 bags: only frontend/src/rosbag_file.cpp includes rosbag (it pulls in boost).
+target_link_libraries(bioloc_frontend PRIVATE RosbagStorage::RosbagStorage)
