@@ -65,8 +65,9 @@ def _run(args) -> int:
                        ship_cases=args.ship_cases, timing=args.timing,
                        progress=not args.quiet, worker_timeout=args.worker_timeout)
     print(f"bioloc.study: {result.planned} runs: {result.skipped} already done, "
-          f"{result.ran} run now, {len(result.failed)} failed; table in "
-          f"{result.output / 'runs.csv'} ({result.seconds:.1f} s)", file=sys.stderr)
+          f"{result.ran} run now ({result.run_seconds:.1f} s), {len(result.failed)} failed; "
+          f"table in {result.output / 'runs.csv'} ({result.seconds:.1f} s in all)",
+          file=sys.stderr)
     for row in result.failed:
         print(f"  failed: {row['run_id']} {row['case']} {row['method']} seed {row['seed']}: "
               f"{row.get('error')}", file=sys.stderr)

@@ -40,7 +40,8 @@ class StudyResult:
     ran: int
     failed: list[dict] = field(default_factory=list)  # the failed rows, in spec order
     rows: list[dict] = field(default_factory=list)  # the whole table, in spec order
-    seconds: float = 0.0
+    seconds: float = 0.0  # the whole call: spec, cases, plan, cluster, runs, table
+    run_seconds: float = 0.0  # from the first task submitted to the last row journaled
 
 
 def _check_output(output: Path, spec_path: Path) -> None:
@@ -147,27 +148,40 @@ def run_study(spec_path: Path | str, output: Path | str, *, scheduler: str | Non
     if plan.duplicates:
         print(f"bioloc.study: {plan.duplicates} runs planned twice (same run id) run once",
               file=log)
-    failed_now = 0
+    run_seconds = 0.0
     if pending:
-        failed_now = _execute(plan, pending, spec.evaluation, output, scheduler,
-                              None if scheduler_file is None else Path(scheduler_file),
-                              workers, ship_cases, timing, progress, worker_timeout,
-                              len(plan.runs), skipped, log)
+        try:
+            run_seconds = _execute(plan, pending, spec.evaluation, output, scheduler,
+                     None if scheduler_file is None else Path(scheduler_file), workers,
+                     ship_cases, timing, progress, worker_timeout, len(plan.runs), skipped,
+                     log)
+        except KeyboardInterrupt:
+            # The table of what is finished, so the interrupted study can be read as is.
+            _write(plan, output, timing, log)
+            raise
+    rows, others = _write(plan, output, timing, log)
+    table = [r if timing else without_cost(r) for r in rows + others]
+    failed = [r for r in rows if r.get("status") != "ok"]
+    return StudyResult(output=output, planned=len(plan.runs), skipped=skipped,
+                       ran=len(pending), failed=failed, rows=table,
+                       seconds=time.perf_counter() - start, run_seconds=run_seconds)
+
+
+def _write(plan: Plan, output: Path, timing: bool, log) -> tuple[list[dict], list[dict]]:
     rows, others = _merge(plan, read_journal(output / "runs.jsonl"))
     if others:
         print(f"bioloc.study: {len(others)} rows of runs this spec does not plan are kept at "
               "the end of the table", file=log)
     table = [r if timing else without_cost(r) for r in rows + others]
     write_table(output, table, plan.parameters)
-    failed = [r for r in rows if r.get("status") != "ok"]
-    return StudyResult(output=output, planned=len(plan.runs), skipped=skipped,
-                       ran=len(pending), failed=failed, rows=table,
-                       seconds=time.perf_counter() - start)
+    return rows, others
 
 
 def _execute(plan: Plan, pending: list[PlannedRun], evaluation: dict, output: Path,
              scheduler, scheduler_file, workers, ship_cases, timing, progress,
-             worker_timeout, total, skipped, log) -> int:
+             worker_timeout, total, skipped, log) -> float:
+    """Run `pending`, journaling each row as it comes; returns the seconds from the first
+    submission to the last row."""
     from distributed import wait
     from tqdm import tqdm
 
@@ -188,6 +202,7 @@ def _execute(plan: Plan, pending: list[PlannedRun], evaluation: dict, output: Pa
                     data = {n: p.read_bytes() for n, p in run.case.files().items()}
                     # In a list: scatter() of a dict would scatter each file on its own.
                     shipped[d] = client.scatter([data], broadcast=True, hash=False)[0]
+        first_submit = time.perf_counter()
         for run in pending:
             task = _task(run, evaluation, plan.parameters)
             # Higher priority first: the workers take the runs in spec order.
@@ -220,6 +235,7 @@ def _execute(plan: Plan, pending: list[PlannedRun], evaluation: dict, output: Pa
                             journal.append(row)
                             failed += 1
                         remaining = set()
+        return time.perf_counter() - first_submit
     finally:
         bar.close()
         for f in futures:
@@ -228,7 +244,6 @@ def _execute(plan: Plan, pending: list[PlannedRun], evaluation: dict, output: Pa
         client.close(timeout=10)
         if cluster is not None:
             cluster.close(timeout=10)
-    return failed
 
 
 def _row_of(future, task: dict) -> dict:

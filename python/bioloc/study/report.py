@@ -192,6 +192,28 @@ def write_report(directory: Path | str) -> Path:
         plt.close(fig)
         md += [f"![{what}]({name})", ""]
 
+    # A grid: its settings side by side, one row each, every case and method a column.
+    if parameters and len(ok):
+        ok["params"] = [_label(r, parameters).split(" ", 1)[1] if " " in _label(r, parameters)
+                        else "(defaults)" for _, r in ok.iterrows()]
+        pairs = list(dict.fromkeys(zip(ok["case"], ok["method"])))
+        head = "| setting | " + " | ".join(f"{c} {m}" for c, m in pairs) + " |"
+        if timed:
+            head += " " + " | ".join(f"{c} ms/upd" for c in cases) + " |"
+        md += ["## Settings side by side", "",
+               "Mean distance error [m] (mean over seeds) of each grid setting, per case and "
+               "method" + (", and the mean ms per update per case" if timed else "") + ".", "",
+               head, "|" + "---|" * (head.count("|") - 1)]
+        for params, g in ok.groupby("params", sort=False):
+            cells = []
+            for c, m in pairs:
+                v = g[(g["case"] == c) & (g["method"] == m)]["mean_dist"]
+                cells.append(_fmt(v.mean()) if len(v) else "–")
+            if timed:
+                cells += [_fmt(g[g["case"] == c]["ms_per_update"].mean(), 3) for c in cases]
+            md.append(f"| {params} | " + " | ".join(cells) + " |")
+        md.append("")
+
     # The paper's Table I layout, aggregated over cases.
     md += ["## Table I layout, over all cases", "",
            "Mean over every run (all cases and seeds) of each run's whole-run statistics; "

@@ -320,6 +320,15 @@ def _method(check: _Checker, raw: Any, index: int, names: dict) -> MethodEntry:
                         method=method,
                         preset=check.string(raw.get("preset", "default"), f"{key}.preset"))
     config = raw.get("config", {})
+    if isinstance(config, str):
+        # A --config YAML file, as `bioloc localize --config` takes.
+        file = check.resolve(config)
+        try:
+            config = yaml.load(file.read_text(), Loader=_UniqueKeyLoader) or {}
+        except OSError as e:
+            check.fail(f"{key}.config", f"cannot read {file} ({e.strerror})")
+        except yaml.YAMLError as e:
+            check.fail(f"{key}.config", f"{file}: not valid YAML ({getattr(e, 'problem', e)})")
     check.mapping(config, f"{key}.config", tuple(sorted(names)))
     for section, values in config.items():
         check.mapping(values, f"{key}.config.{section}", tuple(sorted(names[section])))

@@ -77,13 +77,13 @@ def _shipped_case(digest: str, files: dict[str, bytes]) -> Path:
 def write_tum(path: Path, trajectory) -> None:
     """The estimate as `bioloc localize` writes it (frontend writeTum: %.6f positions, the
     yaw as a quaternion with %.9f), so scoring the file gives the CLI's numbers."""
-    lines = ["# timestamp x y z qx qy qz qw\n"]
-    for p in trajectory:
-        yaw = float(p["yaw"])
-        lines.append("%.6f %.6f %.6f 0 0 0 %.9f %.9f\n"
-                     % (p["stamp"], p["x"], p["y"], sin(yaw / 2.0), cos(yaw / 2.0)))
+    line = "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n"
+    # tolist() first: formatting Python floats is several times faster than numpy scalars.
+    text = "".join(line % (t, x, y, sin(yaw / 2.0), cos(yaw / 2.0))
+                   for t, x, y, yaw in trajectory.tolist())
     with open(path, "w") as f:
-        f.writelines(lines)
+        f.write("# timestamp x y z qx qy qz qw\n")
+        f.write(text)
 
 
 #: Longest error kept in a row; the table stays readable whatever an exception carries.
