@@ -15,6 +15,7 @@
 #include "bioloc/maps/octomap_reader.hpp"
 #include "bioloc/maps/octomap_slicer.hpp"
 #include "bioloc/maps/ros_map_io.hpp"
+#include "bag_commands.hpp"
 #include "command_registry.hpp"
 
 namespace bioloc::cli {
@@ -128,7 +129,8 @@ void registerInfo(CLI::App& app, CommandRegistry& registry) {
   CLI::App* sub = app.add_subcommand("info", "Summarise a map, a CARMEN log or a case directory");
   sub->footer(
       "Summarise a map (ROS map YAML), an OctoMap (.bt, .ot; with --z-min/--z-max also its\n"
-      "2D slice), a CARMEN log (.log, .clf, .gz) or a case directory.\n"
+      "2D slice), a CARMEN log (.log, .clf, .gz), a ROS 1 bag (.bag: topics, types, counts\n"
+      "and rates) or a case directory.\n"
       "Examples:\n"
       "  bioloc info data/sim-maze-tracking/map.yaml\n"
       "  bioloc info data/radish/freiburg-079-corrected.log.gz\n"
@@ -150,10 +152,12 @@ void registerInfo(CLI::App& app, CommandRegistry& registry) {
         printOctomap(path, *band);
       } else if (hasExtension(path, {".log", ".clf", ".gz", ".txt"})) {
         printLog(path);
+      } else if (isBagPath(path)) {
+        printBagInfo(path);  // bag_commands.cpp
       } else {
         throw InputError(p,
                          "unknown kind of file: expected a map .yaml, an OctoMap (.bt, .ot), "
-                         "a CARMEN log (.log, .clf, .gz) or a case directory");
+                         "a CARMEN log (.log, .clf, .gz), a ROS bag (.bag) or a case directory");
       }
     }
     return 0;

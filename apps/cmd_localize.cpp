@@ -17,6 +17,7 @@
 #include "bioloc/frontend/view_cell_events.hpp"
 #include "bioloc/io/output_file.hpp"
 #include "bioloc/maps/map_loader.hpp"
+#include "bag_commands.hpp"
 #include "command_files.hpp"
 #include "command_registry.hpp"
 #include "option_checks.hpp"
@@ -36,6 +37,7 @@ struct LocalizeOptions {
   int threads = 0;
   std::optional<std::uint64_t> seed;
   MapLoadOptions map_options;  // the height band of an OctoMap --map
+  BagOptions bag;              // --bag and its topics (bag_commands.hpp), instead of --log
 };
 
 std::string casePath(const LocalizeOptions& o, const std::string& given, const fs::path& in_case) {
@@ -63,7 +65,11 @@ struct LocalizeFiles {
 LocalizeFiles checkFiles(const LocalizeOptions& o) {
   const CaseDirectory dir{o.case_dir};
   LocalizeFiles f{casePath(o, o.map, dir.mapYaml()), casePath(o, o.log, dir.runLog()), {}};
-  if (f.map.empty() || f.log.empty()) throw ConfigError("give --map and --log, or --case DIR");
+  if (!o.bag.bag.empty() && !o.log.empty()) throw ConfigError("give --log or --bag, not both");
+  if (!o.bag.bag.empty()) f.log.clear();  // --case DIR --bag B: the case's map, the bag's scans
+  if (f.map.empty() || (f.log.empty() && o.bag.bag.empty())) {
+    throw ConfigError("give --map and --log (or --bag), or --case DIR");
+  }
   if (o.output.empty()) throw ConfigError("give --output EST.tum");
   if (!o.landmarks.empty()) {
     f.landmarks = o.landmarks;
@@ -75,6 +81,7 @@ LocalizeFiles checkFiles(const LocalizeOptions& o) {
   files.caseDirectory(o.case_dir);
   files.map(f.map);
   files.input(f.log);
+  if (!o.bag.bag.empty()) checkLocalizeBag(o.bag, files);
   files.input(o.config);
   files.input(o.landmarks);
   files.output(o.output);
@@ -181,7 +188,8 @@ int runLocalize(const LocalizeOptions& o) {
 
   const ThreadLimit limit(o.threads);
   const OccupancyGrid map = loadMap(files.map, o.map_options);
-  LocalizationRunResult r = runLocalization(map, files.log, run);
+  LocalizationRunResult r = o.bag.bag.empty() ? runLocalization(map, files.log, run)
+                                              : runLocalizeBag(map, o.bag, run);
   run.progress = nullptr;  // ends the progress line
   warnSkippedLasers(r);
   sortByStampWarning(r.trajectory);
@@ -218,7 +226,10 @@ void registerLocalize(CLI::App& app, CommandRegistry& registry) {
       "  bioloc localize --map map.yaml --log run.log --method mcl --preset augmented \\\n"
       "                  --output est.tum --threads 2\n"
       "  bioloc localize --map data/octomap/fr_079.bt --z-min 0.2 --z-max 1.8 --log run.log \\\n"
-      "                  --initial-pose 0.5,0,0 --output est.tum");
+      "                  --initial-pose 0.5,0,0 --output est.tum\n"
+      "  bioloc localize --bag run.bag --scan-topic /scan --odom-topic /odom --map map.yaml \\\n"
+      "                  --initial-pose 0,0,0 --output est.tum\n" +
+      bagSourceHelp());
   sub->add_option("--case", o->case_dir, "Case directory (map.yaml, run.log, meta.json)")
       ->check(CLI::ExistingDirectory);
   sub->add_option("--map", o->map, "ROS map YAML, or OctoMap .bt/.ot with --z-min/--z-max")
@@ -263,6 +274,7 @@ void registerLocalize(CLI::App& app, CommandRegistry& registry) {
                   "or ROBOTLASER1")
       ->capture_default_str();
   sub->add_flag("--quiet", o->quiet, "No progress line");
+  addLocalizeBagOptions(sub, o->bag);
   registry.add(sub, [o] { return runLocalize(*o); });
 }
 
