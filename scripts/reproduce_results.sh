@@ -1,16 +1,29 @@
 #!/usr/bin/env bash
-# Regenerates docs/RESULTS.md's tables and figures: `bioloc compare` on every bundled case,
-# both methods, K seeded runs, plus the MCL variants the discussion needs. Results go to
-# build/results/<study>/; the figures docs/RESULTS.md shows are copied to docs/img/results/.
-# Usage: scripts/reproduce_results.sh [runs]   (default 3; about 10 minutes on 2 cores)
+# Regenerates docs/RESULTS.md's numbers and figures.
+# 1. The comparison study docs/results/study.yaml (every bundled case; pose cells, MCL,
+#    augmented MCL, MCL with 50 000 particles; seeds 1-3) with bioloc.study on a local
+#    Dask cluster: build/results/study/runs.csv and report.md (docs/STUDIES.md).
+# 2. The per-case figures docs/RESULTS.md shows (trajectories, errors over time,
+#    convergence, kidnap recovery): `bioloc compare` per case, copied to docs/img/results/.
+# Usage: scripts/reproduce_results.sh [runs]   (compare's seeded runs, default 3; about
+#        15 minutes on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs="${1:-3}"
 bioloc=build/apps/bioloc
-[[ -x $bioloc ]] || bash scripts/build.sh
+python=/usr/bin/python3   # Debian's, with python3-distributed, -pandas, -yaml, -tqdm
+if [[ ! -x $bioloc ]] || ! compgen -G "build/python/bioloc/_core*.so" > /dev/null; then
+  BIOLOC_TARGETS="bioloc bioloc_python" bash scripts/build.sh
+fi
 out=build/results
 img=docs/img/results
 mkdir -p "$out" "$img"
+
+echo "== study: python3 -m bioloc.study run docs/results/study.yaml --output $out/study"
+# A rerun continues where an interrupted one stopped; drop $out/study to start afresh.
+PYTHONPATH=build/python BIOLOC_CLI="$bioloc" "$python" -m bioloc.study run \
+  docs/results/study.yaml --output "$out/study"
+PYTHONPATH=build/python "$python" -m bioloc.study report "$out/study"
 
 # study name | case | extra compare arguments
 studies=(
@@ -34,4 +47,5 @@ for study in "${studies[@]}"; do
   done
 done
 echo
-echo "Tables above; results.json per study in $out/; figures in $img/"
+echo "Study table: $out/study/runs.csv, report: $out/study/report.md;"
+echo "per-case tables above, results.json per case in $out/; figures in $img/"

@@ -114,8 +114,9 @@ def write_report(directory: Path | str) -> Path:
         for ax, case in zip(axes[:, 0], cases):
             g = ok[ok["case"] == case].groupby("setting", sort=False)["mean_dist"]
             means, spread = g.mean(), g.std(ddof=0).fillna(0.0)
-            ax.barh(range(len(means)), means.values, xerr=spread.values, color="tab:blue",
-                    alpha=0.8, capsize=3)
+            # Points, not bars: on a log axis a bar's length would depend on where it starts.
+            ax.errorbar(means.values, range(len(means)), xerr=spread.values, fmt="o",
+                        color="tab:blue", capsize=3)
             ax.set_yticks(range(len(means)), means.index, fontsize=7)
             ax.invert_yaxis()
             ax.set_title(case, fontsize=9)

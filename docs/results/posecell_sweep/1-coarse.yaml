@@ -1,13 +1,14 @@
-# The pose-cell parameter sweep of docs/POSECELL_SWEEP.md (it replaces
+# Run 1 of the pose-cell sweep (docs/POSECELL_SWEEP.md; these specs replace
 # scripts/sweep_posecell.py): one parameter at a time around the defaults, on the two
 # tracking cases, with the refined output pose and with the raw packet centroid
-# (`refinement: false`: refinement is output only, so the cells are the same).
-#   python3 -m bioloc.study run docs/results/posecell_sweep.yaml --output build/sweep
-#   python3 -m bioloc.study report build/sweep
-name: pose-cell sweep, one parameter at a time
+# (`refinement: false`: refinement is output only, so the cells are the same). The bare
+# network is tuned, so the cases' view cells are left out (landmarks: false).
+#   python3 -m bioloc.study run docs/results/posecell_sweep/1-coarse.yaml --output build/sweep/1
+#   python3 -m bioloc.study report build/sweep/1
+name: pose-cell sweep 1, one parameter at a time
 cases:
-  - ../../data/sim-maze-tracking
-  - ../../data/fr079-tracking
+  - {path: ../../../data/sim-maze-tracking, landmarks: false}
+  - {path: ../../../data/fr079-tracking, landmarks: false}
 methods:
   - {name: refined, method: posecell}
   - {name: raw, method: posecell, config: {posecell: {refinement: false}}}
