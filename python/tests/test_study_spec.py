@@ -204,3 +204,17 @@ def test_the_estimate_is_written_as_the_cli_writes_it(tmp_path, case_dir, meta, 
                     "--threads", "1", "--quiet", "--output", str(tmp_path / "cli.tum")],
                    check=True, capture_output=True)
     assert (tmp_path / "study.tum").read_bytes() == (tmp_path / "cli.tum").read_bytes()
+
+
+def test_output_checks_before_any_work(tmp_path):
+    from bioloc.study.engine import StudyError, _check_output
+
+    spec = tmp_path / "spec.yaml"
+    spec.write_text("")
+    _check_output(tmp_path / "new" / "deeper", spec)  # created later, parents included
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(StudyError, match="must be a directory"):
+        _check_output(tmp_path / "file", spec)
+    (tmp_path / "runs.csv").write_text("")
+    with pytest.raises(StudyError, match="the spec itself"):
+        _check_output(tmp_path, tmp_path / "runs.csv")

@@ -53,9 +53,11 @@ def _check_output(output: Path, spec_path: Path) -> None:
             raise StudyError(f"{target}: the spec itself; choose another --output")
         if target.exists() and not target.is_file():
             raise StudyError(f"{target}: exists and is not a regular file")
-    parent = output if output.exists() else output.parent
-    if not os.access(parent if parent != Path("") else Path("."), os.W_OK):
-        raise StudyError(f"{output}: not writable")
+    existing = output.absolute()
+    while not existing.exists():
+        existing = existing.parent
+    if not existing.is_dir() or not os.access(existing, os.W_OK):
+        raise StudyError(f"{output}: not writable ({existing} is not a writable directory)")
 
 
 def _task(run: PlannedRun, spec_evaluation: dict, parameters: list[str]) -> dict:
