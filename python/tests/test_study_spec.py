@@ -218,3 +218,14 @@ def test_output_checks_before_any_work(tmp_path):
     (tmp_path / "runs.csv").write_text("")
     with pytest.raises(StudyError, match="the spec itself"):
         _check_output(tmp_path, tmp_path / "runs.csv")
+
+
+def test_an_unreachable_scheduler_is_reported_before_any_work(issue_spec, tmp_path):
+    out = tmp_path / "out"
+    proc = subprocess.run([sys.executable, "-m", "bioloc.study", "run", str(issue_spec), "-o",
+                           str(out), "--scheduler", "tcp://127.0.0.1:1"],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "tcp://127.0.0.1:1" in lines[0] and "cannot reach" in lines[0]
+    assert not out.exists()

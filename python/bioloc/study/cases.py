@@ -90,10 +90,12 @@ def find_cli() -> Path | None:
     env = os.environ.get("BIOLOC_CLI")
     if env:
         return Path(env)
-    here = Path(__file__).resolve().parent.parent  # .../bioloc
-    for candidate in (here.parent.parent / "apps" / "bioloc",
-                      here.parents[3] / "bin" / "bioloc" if len(here.parents) > 3 else None):
-        if candidate is not None and os.access(candidate, os.X_OK):
+    package = Path(__file__).resolve().parent.parent  # .../bioloc
+    candidates = [package.parent.parent / "apps" / "bioloc"]  # <build>/python/bioloc
+    if len(package.parents) > 3:  # <prefix>/lib/python3/dist-packages/bioloc
+        candidates.append(package.parents[3] / "bin" / "bioloc")
+    for candidate in candidates:
+        if os.access(candidate, os.X_OK):
             return candidate
     found = shutil.which("bioloc")
     return Path(found) if found else None

@@ -83,6 +83,28 @@ def _task(run: PlannedRun, spec_evaluation: dict, parameters: list[str]) -> dict
     }
 
 
+def _probe_scheduler(scheduler: str | None, scheduler_file: Path | None) -> None:
+    """Fail before any case is generated if the scheduler's address cannot be reached."""
+    import json
+    import socket
+    from urllib.parse import urlparse
+
+    where = str(scheduler_file or scheduler)
+    address = scheduler
+    if scheduler_file is not None:
+        try:
+            address = json.loads(scheduler_file.read_text())["address"]
+        except (OSError, ValueError, KeyError, TypeError):
+            raise StudyError(f"{scheduler_file}: not a Dask scheduler file (no address)") from None
+    url = urlparse(address if "://" in address else f"tcp://{address}")
+    if url.scheme not in ("tcp", "tls") or not url.hostname or not url.port:
+        raise StudyError(f"{where}: expected a scheduler address tcp://HOST:PORT, not {address}")
+    try:
+        socket.create_connection((url.hostname, url.port), timeout=10).close()
+    except OSError as e:
+        raise StudyError(f"{where}: cannot reach the scheduler at {address} ({e})") from None
+
+
 def _client(scheduler: str | None, scheduler_file: Path | None, workers: int | None):
     """A distributed Client, and the LocalCluster it owns (None for an existing cluster)."""
     import dask
@@ -138,6 +160,8 @@ def run_study(spec_path: Path | str, output: Path | str, *, scheduler: str | Non
         raise StudyError(f"--workers must be at least 1, not {workers}")
     spec = load_spec(spec_path)
     _check_output(output, spec.path)
+    if scheduler or scheduler_file:
+        _probe_scheduler(scheduler, None if scheduler_file is None else Path(scheduler_file))
     journal_rows = read_journal(output / "runs.jsonl") if output.exists() else []
     output.mkdir(parents=True, exist_ok=True)
     cases = prepare_cases(spec, output / "cases")
@@ -148,8 +172,8 @@ def run_study(spec_path: Path | str, output: Path | str, *, scheduler: str | Non
     pending = [r for r in plan.runs if r.run_id not in finished]
     skipped = len(plan.runs) - len(pending)
     if plan.duplicates:
-        print(f"bioloc.study: {plan.duplicates} runs planned twice (same run id) run once",
-              file=log)
+        print(f"bioloc.study: {plan.duplicates} planned runs repeat an earlier run's id "
+              "(e.g. a grid value equal to its default); each runs once", file=log)
     run_seconds = 0.0
     if pending:
         try:
@@ -254,9 +278,12 @@ def _row_of(future, task: dict) -> dict:
     try:
         return future.result()
     except KilledWorker as e:
+        times = e.args[2] if len(e.args) > 2 else "several"
         return dict(task["row"], status="failed",
-                    error=f"the run killed {e.args[1] if len(e.args) > 1 else 'its'} workers "
-                    "(each time the worker process died)")
+                    error=f"the worker process running this run died {times} times "
+                    "(distributed.KilledWorker); it was given up")
     except Exception as e:  # noqa: BLE001 - a task that could not even run is a failed row
-        text = " ".join(str(e).split())
-        return dict(task["row"], status="failed", error=f"{type(e).__name__}: {text}")
+        from .task import MAX_ERROR
+
+        text = f"{type(e).__name__}: {' '.join(str(e).split())}"
+        return dict(task["row"], status="failed", error=text[:MAX_ERROR])

@@ -13,7 +13,7 @@ import math
 from pathlib import Path
 
 from .atomic import write_atomically
-from .table import IDENTITY, METRICS, STATUS, read_table
+from .table import IDENTITY, STATUS, read_table
 
 FIGURES = ("errors.png", "pareto.png", "convergence.png", "recovery.png")
 
@@ -242,4 +242,4 @@ def write_report(directory: Path | str) -> Path:
     return path
 
 
-__all__ = ["write_report", "FIGURES", "METRICS"]
+__all__ = ["FIGURES", "write_report"]

@@ -334,9 +334,13 @@ def _method(check: _Checker, raw: Any, index: int, names: dict) -> MethodEntry:
         check.mapping(values, f"{key}.config.{section}", tuple(sorted(names[section])))
         entry.config[section] = dict(values)
     try:
+        effective_config(None, entry.preset)
+    except (bioloc.ConfigError, bioloc.InputError) as e:
+        _config_error(check, f"{key}.preset", e)
+    try:
         effective_config(entry.config, entry.preset)
     except (bioloc.ConfigError, bioloc.InputError) as e:
-        _config_error(check, f"{key}.config" if "preset" not in str(e) else f"{key}.preset", e)
+        _config_error(check, f"{key}.config", e)
     return entry
 
 
