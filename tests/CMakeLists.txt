@@ -32,7 +32,7 @@ bioloc_add_test_suite(test_apps apps bioloc_frontend nlohmann_json::nlohmann_jso
 bioloc_add_test_suite(test_robustness robustness bioloc_frontend)
 # ROS bags: the tests write their own with the rosbag API, so they see its headers and the
 # frontend's internal message types (frontend/src/ros_message_types.hpp).
-bioloc_add_test_suite(test_rosbag rosbag bioloc_frontend RosbagStorage::RosbagStorage)
+bioloc_add_test_suite(test_rosbag rosbag bioloc_frontend RosbagStorage::RosbagStorage ZLIB::ZLIB)
 if(TARGET test_rosbag)
   target_include_directories(test_rosbag PRIVATE ${PROJECT_SOURCE_DIR}/frontend/src)
   add_dependencies(test_rosbag bioloc)

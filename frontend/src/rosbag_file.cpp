@@ -17,6 +17,7 @@
 
 #include "bioloc/core/error.hpp"
 #include "ros_message_types.hpp"
+#include "rosbag_structure.hpp"
 
 namespace bioloc::detail {
 namespace {
@@ -150,6 +151,7 @@ BagFile::BagFile(const fs::path& path) : path_(path), impl_(std::make_unique<Imp
   // exception is what bioloc reports, on one line.
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   refuseNonRegular(path);
+  checkBagStructure(path);  // before rosbag, which trusts lengths and offsets
   try {
     impl_->bag.open(path.string(), rosbag::bagmode::Read);
   } catch (const rosbag::BagUnindexedException&) {

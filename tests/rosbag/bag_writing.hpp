@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <variant>
@@ -125,6 +126,23 @@ inline ros1::PointCloud2 cloudMessage(double t, const std::string& frame,
     std::memcpy(&m.data[16 * k], points[k].data(), 12);
   }
   return m;
+}
+
+}  // namespace bioloc::test
+
+namespace bioloc::test {
+
+/// A connection header without the message definition (rosbag record writes the full text,
+/// a few kB per type; readers do not need it): bags small enough for a fuzzer's seeds.
+template <class M>
+boost::shared_ptr<ros::M_string> compactConnection() {
+  auto header = boost::make_shared<ros::M_string>();
+  (*header)["type"] = ros::message_traits::DataType<M>::value();
+  (*header)["md5sum"] = ros::message_traits::MD5Sum<M>::value();
+  (*header)["message_definition"] = "";
+  (*header)["callerid"] = "/bioloc_test";
+  (*header)["latching"] = "0";
+  return header;
 }
 
 }  // namespace bioloc::test
