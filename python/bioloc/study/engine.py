@@ -228,6 +228,9 @@ def _execute(plan: Plan, pending: list[PlannedRun], evaluation: dict, output: Pa
                     data = {n: p.read_bytes() for n, p in run.case.files().items()}
                     # In a list: scatter() of a dict would scatter each file on its own.
                     shipped[d] = client.scatter([data], broadcast=True, hash=False)[0]
+        # Import the task's module (the bioloc extension and its libraries) on every worker
+        # now, so that start-up is not charged to the first run each worker gets.
+        client.run(_warm_up)
         first_submit = time.perf_counter()
         for run in pending:
             task = _task(run, evaluation, plan.parameters)
@@ -270,6 +273,10 @@ def _execute(plan: Plan, pending: list[PlannedRun], evaluation: dict, output: Pa
         client.close(timeout=10)
         if cluster is not None:
             cluster.close(timeout=10)
+
+
+def _warm_up() -> None:
+    import bioloc.study.task  # noqa: F401
 
 
 def _row_of(future, task: dict) -> dict:
