@@ -1,22 +1,26 @@
 // `bioloc info`: what is in a map, a log or a case directory, for a quick sanity check.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <numbers>
 #include <string>
 
+#include "bag_commands.hpp"
 #include "bioloc/core/error.hpp"
 #include "bioloc/frontend/case_directory.hpp"
 #include "bioloc/frontend/log_summary.hpp"
 #include "bioloc/frontend/tum_io.hpp"
 #include "bioloc/maps/map_loader.hpp"
 #include "bioloc/maps/occupancy_grid.hpp"
+#include "bioloc/maps/octomap_ground.hpp"
+#include "bioloc/maps/octomap_height_histogram.hpp"
 #include "bioloc/maps/octomap_reader.hpp"
 #include "bioloc/maps/octomap_slicer.hpp"
 #include "bioloc/maps/ros_map_io.hpp"
-#include "bag_commands.hpp"
 #include "command_registry.hpp"
+#include "ground_options.hpp"
 
 namespace bioloc::cli {
 namespace {
@@ -50,6 +54,35 @@ void printMap(const fs::path& yaml) {
   printGrid(map);
 }
 
+// Where the occupied voxels are, by height: floors, tables and ceilings show as peaks.
+void printHeightHistogram(const octomap::AbstractOccupancyOcTree& tree) {
+  const HeightHistogram h = occupiedHeightHistogram(tree);
+  if (h.voxels.empty()) return;
+  std::size_t peak = 1;
+  for (const std::size_t n : h.voxels) peak = std::max(peak, n);
+  std::printf("  occupied voxels by height (%g m bins):\n", h.bin);
+  for (std::size_t i = 0; i < h.voxels.size(); ++i) {
+    const double lo = h.z0 + static_cast<double>(i) * h.bin;
+    const int bar = static_cast<int>(40 * h.voxels[i] / peak);
+    std::printf("    %7.2f .. %7.2f m %10zu %.*s\n", lo, lo + h.bin, h.voxels[i], bar,
+                "########################################");
+  }
+}
+
+void printGroundRange(const octomap::AbstractOccupancyOcTree& tree, const MapLoadOptions& band) {
+  const GroundSurface ground = estimateOctomapGround(tree, band.ground);
+  const GroundRange r = groundRange(ground);
+  std::printf("  ground      %zu of %zu voxel columns estimated (%zu steeper than %g deg)\n",
+              r.cells, ground.height.cells.size(), ground.steep_cells, band.ground.max_slope_deg);
+  if (r.cells == 0) return;
+  std::printf("  ground z    %.2f .. %.2f m, median %.2f m, 5-95 %% %.2f .. %.2f m\n", r.min, r.max,
+              r.median, r.p05, r.p95);
+  std::printf(
+      "  (a band B m above the ground is about B + %.2f m in the map's frame where the ground is "
+      "at its median)\n",
+      r.median);
+}
+
 void printOctomap(const fs::path& path, const MapLoadOptions& band) {
   OctomapFileHeader header;
   const OctomapTree tree = readOctomap(path, &header);
@@ -62,15 +95,20 @@ void printOctomap(const fs::path& path, const MapLoadOptions& band) {
               s.occupied_leaves, s.free_leaves, s.coarse_leaves);
   std::printf("  bounds      (%.2f, %.2f, %.2f) .. (%.2f, %.2f, %.2f) m\n", s.min[0], s.min[1],
               s.min[2], s.max[0], s.max[1], s.max[2]);
+  printHeightHistogram(*tree);
+  printGroundRange(*tree, band);
   if (!band.z_min || !band.z_max) {
     std::printf("  (give --z-min and --z-max for the 2D slice of a height band)\n");
     return;
   }
-  const OccupancyGrid map = sliceOctomap(*tree, {*band.z_min, *band.z_max, band.resolution});
+  const bool ground = band.z_reference == ZReference::Ground;
+  const OccupancyGrid map = sliceOctomap(
+      *tree, {*band.z_min, *band.z_max, band.resolution, band.z_reference, band.ground});
   if (map.geometry().size() == 0) {
-    throw InputError(path.string(), "no known voxel lies in the height band");
+    throw InputError(path.string(), std::string("no known voxel lies in the height band") +
+                                        (ground ? " above the estimated ground" : ""));
   }
-  std::printf("slice [%g, %g] m\n", *band.z_min, *band.z_max);
+  std::printf("slice [%g, %g] m%s\n", *band.z_min, *band.z_max, ground ? " above the ground" : "");
   printGrid(map);
 }
 
@@ -135,12 +173,17 @@ void registerInfo(CLI::App& app, CommandRegistry& registry) {
       "  bioloc info data/sim-maze-tracking/map.yaml\n"
       "  bioloc info data/radish/freiburg-079-corrected.log.gz\n"
       "  bioloc info data/sim-maze-tracking\n"
-      "  bioloc info data/octomap/fr_079.bt --z-min 0.2 --z-max 1.8");
+      "  bioloc info data/octomap/fr_079.bt --z-min 0.2 --z-max 1.8\n"
+      "  bioloc info data/octomap/fr_079.bt --z-reference ground --z-min 0.2 --z-max 1.8\n"
+      "An OctoMap's summary includes the height histogram of its occupied voxels and the\n"
+      "height range of its estimated ground, to choose a band from.\n" +
+      std::string(groundReferenceHelp()));
   sub->add_option("paths", *paths, "Maps, logs or case directories")
       ->required()
       ->check(CLI::ExistingPath);
   sub->add_option("--z-min", band->z_min, "OctoMaps: bottom of the height band to slice, m");
   sub->add_option("--z-max", band->z_max, "OctoMaps: top of the height band to slice, m");
+  addGroundOptions(sub, *band);
   registry.add(sub, [paths, band] {
     for (const std::string& p : *paths) {
       const fs::path path(p);

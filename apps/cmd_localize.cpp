@@ -20,6 +20,7 @@
 #include "bag_commands.hpp"
 #include "command_files.hpp"
 #include "command_registry.hpp"
+#include "ground_options.hpp"
 #include "option_checks.hpp"
 #include "progress_line.hpp"
 #include "thread_limit.hpp"
@@ -238,6 +239,7 @@ void registerLocalize(CLI::App& app, CommandRegistry& registry) {
       ->check(finiteNumber());
   sub->add_option("--z-max", o->map_options.z_max, "OctoMap --map: top of the height band, m")
       ->check(finiteNumber());
+  addGroundOptions(sub, o->map_options);  // --z-reference, --max-slope (ground_options.hpp)
   sub->add_option("--log", o->log, "CARMEN log (.log, .clf, .gz)")->check(CLI::ExistingFile);
   sub->add_option("--method", o->method, "posecell or mcl")
       ->capture_default_str()

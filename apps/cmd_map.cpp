@@ -16,6 +16,7 @@
 #include "bioloc/maps/ros_map_io.hpp"
 #include "command_files.hpp"
 #include "command_registry.hpp"
+#include "ground_options.hpp"
 #include "option_checks.hpp"
 
 namespace bioloc::cli {
@@ -25,6 +26,7 @@ struct MapOptions {
   std::string log, octomap, poses = "laser", output, config;
   bool landmarks = true;
   std::optional<double> z_min, z_max;
+  MapLoadOptions slice;  // --z-reference and --max-slope of an OctoMap slice
   LogOddsMapperParams params;
 };
 
@@ -36,6 +38,9 @@ void checkFiles(const MapOptions& o) {
     throw ConfigError("give --log (with --poses) or --octomap");
   if (!o.octomap.empty() && (!o.z_min || !o.z_max)) {
     throw ConfigError("--octomap needs --z-min and --z-max");
+  }
+  if (o.octomap.empty() && o.slice.z_reference != ZReference::Absolute) {
+    throw ConfigError("--z-reference applies to --octomap only");
   }
   CommandFiles files;
   files.input(o.octomap);
@@ -54,11 +59,14 @@ void printMap(const std::filesystem::path& yaml, const OccupancyGrid& map) {
 int sliceOctomap(const MapOptions& o, bool resolution_given) {
   const double cell = resolution_given ? o.params.resolution : 0.0;
   io::OutputDirectory out(o.output, mapLayout());
-  const OccupancyGrid map = loadOctomapSlice(o.octomap, {*o.z_min, *o.z_max, cell});
+  const OccupancyGrid map =
+      loadOctomapSlice(o.octomap, {*o.z_min, *o.z_max, cell, o.slice.z_reference, o.slice.ground});
   saveRosMap(map, out.file("map.yaml"));
   out.commit();
   printMap(std::filesystem::path(o.output) / "map.yaml", map);
-  std::printf(", slice [%g, %g] m of %s\n", *o.z_min, *o.z_max, o.octomap.c_str());
+  const bool ground = o.slice.z_reference == ZReference::Ground;
+  std::printf(", slice [%g, %g] m %s of %s\n", *o.z_min, *o.z_max,
+              ground ? "above the ground" : "(absolute)", o.octomap.c_str());
   return 0;
 }
 
@@ -109,7 +117,8 @@ void registerMap(CLI::App& app, CommandRegistry& registry) {
       "  GT.tum   a TUM trajectory, matched to each scan by the nearest stamp\n"
       "OctoMap slicing (--octomap FILE.bt|.ot --z-min A --z-max B): a cell is occupied if an\n"
       "occupied voxel of the height band [A, B] (metres, the OctoMap's frame) overlaps it, free\n"
-      "if only free voxels do, unknown otherwise; at the tree's resolution unless --resolution.\n"
+      "if only free voxels do, unknown otherwise; at the tree's resolution unless --resolution.\n" +
+      std::string(groundReferenceHelp()) +
       "Writes DIR/map.yaml and DIR/map.pgm. A log also gives DIR/landmarks.txt: the local\n"
       "view cells of the mapping pass (corner landmarks, registered where a place is new;\n"
       "docs/LANDMARKS.md), which `localize` and `compare` use to recover from kidnapping.\n"
@@ -117,7 +126,9 @@ void registerMap(CLI::App& app, CommandRegistry& registry) {
       "Examples:\n"
       "  bioloc map --log data/radish/freiburg-101-corrected.log.gz --poses laser \\\n"
       "             --resolution 0.05 --output maps/fr101\n"
-      "  bioloc map --octomap data/octomap/fr_079.bt --z-min 0.2 --z-max 1.8 --output maps/fr079");
+      "  bioloc map --octomap data/octomap/fr_079.bt --z-min 0.2 --z-max 1.8 --output maps/fr079\n"
+      "  bioloc map --octomap campus.bt --z-reference ground --z-min 0.3 --z-max 1.5 \\\n"
+      "             --max-slope 25 --output maps/campus");
   auto* log =
       sub->add_option("--log", o->log, "CARMEN log (.log, .clf, .gz)")->check(CLI::ExistingFile);
   auto* octomap = sub->add_option("--octomap", o->octomap, "OctoMap to slice (.bt, .ot)")
@@ -141,6 +152,7 @@ void registerMap(CLI::App& app, CommandRegistry& registry) {
   sub->add_option("--z-max", o->z_max, "Top of the OctoMap height band, m")
       ->check(finiteNumber())
       ->needs(octomap);
+  addGroundOptions(sub, o->slice);
   sub->add_option("--config", o->config, "YAML parameters; its viewcells: section is used")
       ->check(CLI::ExistingFile)
       ->excludes(octomap);

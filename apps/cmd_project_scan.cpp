@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -93,6 +94,11 @@ void registerProjectScan(CLI::App& app, CommandRegistry& registry) {
       "beams over [--angle-min, --angle-max], keeping the nearest return per beam (NaN when\n"
       "a beam has none), as pointcloud_to_laserscan does; each beam's bearing is its bin's\n"
       "centre.\n"
+      "--z-reference ground: --z-min/--z-max are heights above the ground under each point,\n"
+      "estimated from the cloud itself (the lowest point per --ground-cell cell, tops of\n"
+      "objects dropped, holes filled, smoothed), so the band follows hills, ramps and steps;\n"
+      "points where no ground is estimated are dropped. absolute (default): z of the robot\n"
+      "frame. For localizing, use the same reference for the map (`map --z-reference`).\n"
       "INPUT is one cloud (.pcd, KITTI .bin, or an OctoMap scan log .dat/.txt[.gz]): writes\n"
       "OUTPUT as CSV (beam,angle,range,x,y). Or a folder of clouds (DIR/*.pcd, DIR/*.bin or\n"
       "DIR/velodyne/*.bin, stamped by DIR/times.txt or by their file names) with --odometry:\n"
@@ -100,7 +106,9 @@ void registerProjectScan(CLI::App& app, CommandRegistry& registry) {
       "Examples:\n"
       "  bioloc project-scan data/octomap/scan.dat.gz --z-min 0.2 --z-max 1.5 --output scan.csv\n"
       "  bioloc project-scan kitti/00 --odometry odom.tum --z-min 0.3 --z-max 2.0 \\\n"
-      "                      --mount 0,0,1.73,0,0,0 --voxel 0.1 --output run.log");
+      "                      --mount 0,0,1.73,0,0,0 --voxel 0.1 --output run.log\n"
+      "  bioloc project-scan cloud.pcd --z-reference ground --z-min 0.3 --z-max 1.5 \\\n"
+      "                      --mount 0,0,1.0,0,0,0 --output scan.csv");
   sub->add_option("input", o->input, "A cloud file, or a folder of clouds")
       ->required()
       ->check(CLI::ExistingPath);
@@ -140,12 +148,30 @@ void registerProjectScan(CLI::App& app, CommandRegistry& registry) {
       ->check(finiteNumber());
   sub->add_flag("--ground", o->params.ground.enabled,
                 "Remove the ground plane (RANSAC) before the height band");
+  const std::map<std::string, ZReference> references{{"absolute", ZReference::Absolute},
+                                                     {"ground", ZReference::Ground}};
+  sub->add_option("--z-reference", o->params.z_reference,
+                  "Band heights: absolute (robot frame z) or ground (above the local ground)")
+      ->transform(CLI::CheckedTransformer(references))
+      ->default_str("absolute");
+  auto* slope = sub->add_option("--max-slope", o->params.local_ground.surface.max_slope_deg,
+                                "With --z-reference ground: a point standing higher above its "
+                                "neighbours than this slope allows is no ground, degrees")
+                    ->capture_default_str()
+                    ->check(finiteIn(0.0, 89.999, true, "a number of degrees in (0, 90)"));
+  auto* cell = sub->add_option("--ground-cell", o->params.local_ground.cell_size,
+                               "With --z-reference ground: cell of the lowest-point grid, m")
+                   ->capture_default_str()
+                   ->check(positiveNumber());
   sub->add_option("--odometry", o->odometry, "Odometry of a folder of clouds (TUM or CARMEN)")
       ->check(CLI::ExistingFile);
   sub->add_option("--points", o->points,
                   "Also write the points that were binned (robot frame) as CSV x,y,z");
   sub->add_flag("--quiet", o->quiet, "No progress line");
-  registry.add(sub, [o] {
+  registry.add(sub, [o, slope, cell] {
+    if ((slope->count() > 0 || cell->count() > 0) && o->params.z_reference != ZReference::Ground) {
+      throw ConfigError("--max-slope and --ground-cell apply with --z-reference ground only");
+    }
     if (!o->mount.empty()) {
       o->params.mount = {o->mount[0], o->mount[1], o->mount[2],
                          o->mount[3], o->mount[4], o->mount[5]};

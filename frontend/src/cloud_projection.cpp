@@ -38,6 +38,7 @@ void checkProjection(const CloudProjectionParams& p) {
     throw ConfigError("the voxel size must be 0 (off) or a positive number of metres");
   }
   checkBinning(p.binning);
+  if (p.z_reference == ZReference::Ground) checkLocalGroundParams(p.local_ground);
 }
 
 bool isFinite(const Eigen::Vector3f& p) {
@@ -127,11 +128,19 @@ LaserScan projectCloud(const Cloud3D& cloud, const CloudProjectionParams& params
     }
     robot.push_back((mount * p.cast<double>()).cast<float>());
   }
+  const bool relative = params.z_reference == ZReference::Ground;
+  // Estimated before RANSAC removes the ground: the local ground is made of those points.
+  // Points beyond range_max are never binned: the ground grid need not reach them.
+  LocalGroundParams ground_params = params.local_ground;
+  ground_params.extent = std::min(ground_params.extent, params.binning.range_max);
+  const GroundSurface local_ground =
+      relative ? estimateLocalGround(robot, ground_params) : GroundSurface{};
   if (params.ground.enabled) robot = removeGround(robot, params.ground, &s.ground);
   Cloud3D band;
   band.reserve(robot.size());
   for (const Eigen::Vector3f& p : robot) {
-    if (p.z() >= params.z_min && p.z() <= params.z_max) {
+    const double h = relative ? heightAboveGround(local_ground, p) : p.z();
+    if (h >= params.z_min && h <= params.z_max) {  // false for NaN: no ground there
       band.push_back(p);
     } else {
       ++s.outside_band;

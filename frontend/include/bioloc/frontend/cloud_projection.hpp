@@ -5,7 +5,9 @@
 
 #include "bioloc/core/laser_scan.hpp"
 #include "bioloc/frontend/cloud_filters.hpp"
+#include "bioloc/frontend/cloud_local_ground.hpp"
 #include "bioloc/frontend/cloud_types.hpp"
+#include "bioloc/maps/z_reference.hpp"
 
 namespace bioloc {
 
@@ -28,11 +30,16 @@ struct CloudProjectionParams {
   /// The sensor's pose in the robot frame (x forward, z up, origin where the 2D pose is);
   /// points are moved into the robot frame before anything else.
   PoseRPY mount;
-  double z_min = 0.1;          ///< m, robot frame: lowest point kept (inclusive)
-  double z_max = 1.0;          ///< m, robot frame: highest point kept (inclusive)
-  GroundRemovalParams ground;  ///< applied before the height band
-  double voxel_size = 0.0;     ///< m: VoxelGrid leaf applied to the band's points; 0 is off
-  ScanBinning binning;         ///< bins, field of view and range limits of the planar scan
+  double z_min = 0.1;  ///< m, robot frame: lowest point kept (inclusive)
+  double z_max = 1.0;  ///< m, robot frame: highest point kept (inclusive)
+  /// Absolute: z_min, z_max are z in the robot frame. Ground: heights above the local ground
+  /// under each point (estimateLocalGround over the cloud in the robot frame); points over
+  /// cells without a ground estimate count as outside the band.
+  ZReference z_reference = ZReference::Absolute;
+  LocalGroundParams local_ground = {};  ///< the local ground, with ZReference::Ground only
+  GroundRemovalParams ground;           ///< applied before the height band
+  double voxel_size = 0.0;  ///< m: VoxelGrid leaf applied to the band's points; 0 is off
+  ScanBinning binning;      ///< bins, field of view and range limits of the planar scan
 };
 
 /// @brief What happened to the points of one projection.
@@ -63,7 +70,8 @@ LaserScan binPoints(const Cloud3D& points, const ScanBinning& binning,
                     ProjectionStats* stats = nullptr);
 
 /// @brief Projects a cloud given in the sensor frame: mount transform, drop non-finite
-/// points, optional ground removal, height band, optional voxel grid, then binPoints.
+/// points, the local ground (ZReference::Ground, from all these points), optional ground
+/// removal, height band, optional voxel grid, then binPoints.
 /// @param stats if not null, overwritten with the counts of this projection.
 /// @param binning_input if not null, receives the points handed to binPoints (robot frame:
 /// the band's points after the voxel grid), e.g. to draw them.

@@ -42,18 +42,21 @@ struct GroundSurface {
 ///    z(c) <= min over q of (z(q) + tan(max_slope) * d(c, q)) + tolerance, with d a chamfer
 ///    distance (slope-based filtering, after Vosselman 2000). This drops the tops of walls,
 ///    posts and furniture, which stand above their surroundings.
-/// 2. Dropped cells that join ground through a chain of neighbours no more than one step
+/// 2. Dropped cells that join ground through a chain of 4-neighbours no more than one step
 ///    limit apart (tolerance + tan(max_slope) * cell) are ground again: the edge of a terrace
 ///    above a step, whose far side is ground.
-/// 3. Cells without ground within fill_radius of ground get the mean of their known
+/// 3. Each cell's height is the (lower) median of the ground cells within smoothing_radius:
+///    robust to the voxel noise of real floors, and a straight step edge stays in place.
+/// 4. Cells still without a height within fill_radius of one get the mean of their known
 ///    neighbours, ring by ring (under objects, gaps in the data).
-/// 4. A cell higher than an 8-neighbour by more than the step limit is steep (the top of a
-///    step). Each cell's height is then the value at the cell of a least-squares plane fitted
-///    to the surface patch connected to it within smoothing_radius (not across steps); a
-///    plane steeper than max_slope marks the cell steep too.
+/// 5. Where step 3 gave a height, a cell higher than an 8-neighbour (also from step 3) by more
+///    than tolerance + tan(max_slope) * distance is steep (the top of a step), and so is a
+///    cell whose least-squares plane, fitted to the surface connected to it within
+///    smoothing_radius without crossing a step, is steeper than max_slope. Interpolated
+///    heights (step 4) say nothing about the ground's shape and are never steep.
 /// Deterministic and single-threaded: the same input gives the same output bit for bit.
 /// @throws ConfigError for parameters out of range (slope in (0, 90) degrees, tolerance and
-/// radii >= 0 and finite) or a grid without a positive resolution.
+/// radii >= 0 and finite), a grid without a positive resolution or a bound of another size.
 /// @param free_bottom if not null, per cell the lowest height known to be free (NaN: none),
 /// over the same geometry. The ground cannot lie above it, so it joins the lowest surface in
 /// step 1's minimum: a table top whose floor was never seen, only the free space above it,
