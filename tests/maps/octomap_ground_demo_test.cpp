@@ -1,14 +1,20 @@
 // The outdoor OctoMap of docs/OCTOMAP.md ("Ground-relative slices"): a simulated robot with a
 // 32-beam LiDAR drives over hilly ground with buildings, trees, a wall and a footbridge, and
 // its scans are inserted into an OcTree as octomap_server would. Skipped unless
-// BIOLOC_GROUND_DEMO_OUTPUT names the .bt file to write (about 20 s).
+// BIOLOC_GROUND_DEMO_OUTPUT names the .bt file to write (a minute or two).
+// BIOLOC_GROUND_DEMO_CLOUDS=DIR also writes the drive as a cloud sequence for `project-scan`:
+// DIR/velodyne/*.bin (KITTI, sensor frame), DIR/times.txt, DIR/truth.tum and
+// DIR/odometry.tum (3 % and 1 degree of noise per step).
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -67,6 +73,61 @@ std::vector<Eigen::Vector3d> loop() {
   return poses;
 }
 
+// The drive as KITTI clouds with stamps, ground truth and noisy odometry (TUM, 2D poses).
+class CloudWriter {
+ public:
+  explicit CloudWriter(const char* dir) : dir_(dir != nullptr ? dir : "") {
+    if (dir_.empty()) return;
+    std::filesystem::create_directories(dir_ / "velodyne");
+    times_.open(dir_ / "times.txt");
+    truth_.open(dir_ / "truth.tum");
+    odometry_.open(dir_ / "odometry.tum");
+  }
+  void add(const Eigen::Vector3d& pose, const std::vector<Eigen::Vector3f>& cloud) {
+    if (dir_.empty()) return;
+    char name[32];
+    std::snprintf(name, sizeof(name), "%06zu.bin", count_);
+    std::ofstream bin(dir_ / "velodyne" / name, std::ios::binary);
+    for (const Eigen::Vector3f& p : cloud) {
+      const float v[4] = {p.x(), p.y(), p.z(), 0.0f};
+      bin.write(reinterpret_cast<const char*>(v), sizeof(v));
+    }
+    const double stamp = static_cast<double>(count_);
+    times_ << stamp << "\n";
+    tum(truth_, stamp, pose);
+    if (count_ == 0) {
+      odom_ = pose;
+    } else {  // the true step in the robot frame, with noise, composed onto the odometry
+      const double c = std::cos(last_.z()), s = std::sin(last_.z());
+      const double dx = pose.x() - last_.x(), dy = pose.y() - last_.y();
+      double fx = c * dx + s * dy, fy = -s * dx + c * dy, dt = pose.z() - last_.z();
+      const double length = std::hypot(fx, fy);
+      fx += 0.03 * length * unit_(rng_);
+      fy += 0.03 * length * unit_(rng_);
+      dt += unit_(rng_) / kDeg;
+      odom_ = {odom_.x() + std::cos(odom_.z()) * fx - std::sin(odom_.z()) * fy,
+               odom_.y() + std::sin(odom_.z()) * fx + std::cos(odom_.z()) * fy, odom_.z() + dt};
+    }
+    tum(odometry_, stamp, odom_);
+    last_ = pose;
+    ++count_;
+  }
+
+ private:
+  static void tum(std::ofstream& out, double stamp, const Eigen::Vector3d& p) {
+    char line[160];
+    std::snprintf(line, sizeof(line), "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n", stamp, p.x(), p.y(),
+                  std::sin(p.z() / 2), std::cos(p.z() / 2));
+    out << line;
+  }
+  std::filesystem::path dir_;
+  std::ofstream times_, truth_, odometry_;
+  std::size_t count_ = 0;
+  Eigen::Vector3d last_{0, 0, 0}, odom_{0, 0, 0};
+  std::mt19937 rng_{19};
+  std::normal_distribution<double> unit_{0.0, 1.0};
+};
+
 TEST(OctomapGroundDemo, WritesTheOutdoorDemoMap) {
   const char* output = std::getenv("BIOLOC_GROUND_DEMO_OUTPUT");
   if (output == nullptr) GTEST_SKIP() << "set BIOLOC_GROUND_DEMO_OUTPUT=FILE.bt to write it";
@@ -81,12 +142,15 @@ TEST(OctomapGroundDemo, WritesTheOutdoorDemoMap) {
   lidar.range_noise = 0.01;
   octomap::OcTree map(t.resolution);
   std::uint64_t seed = 1;
+  CloudWriter clouds(std::getenv("BIOLOC_GROUND_DEMO_CLOUDS"));
   for (const Eigen::Vector3d& pose : loop()) {
     const double z = hills(pose.x(), pose.y()) + 1.0;  // the sensor 1 m above the ground
     const Eigen::Isometry3d sensor = Eigen::Translation3d(pose.x(), pose.y(), z) *
                                      Eigen::AngleAxisd(pose.z(), Eigen::Vector3d::UnitZ());
     octomap::Pointcloud cloud;
-    for (const Eigen::Vector3f& p : simulateSpinningLidar(world, sensor, lidar, seed++)) {
+    const std::vector<Eigen::Vector3f> hits = simulateSpinningLidar(world, sensor, lidar, seed++);
+    clouds.add(pose, hits);
+    for (const Eigen::Vector3f& p : hits) {
       const Eigen::Vector3d w = sensor * p.cast<double>();
       cloud.push_back(static_cast<float>(w.x()), static_cast<float>(w.y()),
                       static_cast<float>(w.z()));
