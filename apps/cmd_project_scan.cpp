@@ -2,7 +2,6 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -148,11 +147,10 @@ void registerProjectScan(CLI::App& app, CommandRegistry& registry) {
       ->check(finiteNumber());
   sub->add_flag("--ground", o->params.ground.enabled,
                 "Remove the ground plane (RANSAC) before the height band");
-  const std::map<std::string, ZReference> references{{"absolute", ZReference::Absolute},
-                                                     {"ground", ZReference::Ground}};
-  sub->add_option("--z-reference", o->params.z_reference,
-                  "Band heights: absolute (robot frame z) or ground (above the local ground)")
-      ->transform(CLI::CheckedTransformer(references))
+  sub->add_option_function<std::string>(
+         "--z-reference", [o](const std::string& v) { o->params.z_reference = parseZReference(v); },
+         "Band heights: absolute (robot frame z) or ground (above the local ground)")
+      ->check(CLI::IsMember({"absolute", "ground"}))
       ->default_str("absolute");
   auto* slope = sub->add_option("--max-slope", o->params.local_ground.surface.max_slope_deg,
                                 "With --z-reference ground: a point standing higher above its "

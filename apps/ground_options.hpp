@@ -4,7 +4,6 @@
 // (map --octomap, localize --map FILE.bt, info FILE.bt); docs/OCTOMAP.md.
 
 #include <CLI/CLI.hpp>
-#include <map>
 #include <string>
 
 #include "bioloc/maps/map_loader.hpp"
@@ -25,12 +24,11 @@ inline const char* groundReferenceHelp() {
 /// @brief Adds --z-reference and --max-slope, writing into map; --max-slope is refused
 /// unless --z-reference ground is given (it would have no effect).
 inline void addGroundOptions(CLI::App* sub, MapLoadOptions& map) {
-  const std::map<std::string, ZReference> names{{"absolute", ZReference::Absolute},
-                                                {"ground", ZReference::Ground}};
-  sub->add_option("--z-reference", map.z_reference,
-                  "OctoMap band heights: absolute (the map's frame) or ground (above the "
-                  "estimated ground)")
-      ->transform(CLI::CheckedTransformer(names))
+  sub->add_option_function<std::string>(
+         "--z-reference", [&map](const std::string& v) { map.z_reference = parseZReference(v); },
+         "OctoMap band heights: absolute (the map's frame) or ground (above the estimated "
+         "ground)")
+      ->check(CLI::IsMember({"absolute", "ground"}))
       ->default_str("absolute");
   CLI::Option* slope =
       sub->add_option("--max-slope", map.ground.max_slope_deg,
