@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <tuple>
 
 #include "bioloc/core/error.hpp"
 #include "bioloc/frontend/rosbag_reader.hpp"
@@ -169,6 +170,47 @@ TEST_F(RosbagReader, WrongTypeOnATopicIsRefused) {
   s.cloud_topic = "/scan";
   e = readAll(file("types.bag"), s);
   EXPECT_TRUE(contains(e, "expected sensor_msgs/PointCloud2")) << e;
+}
+
+// A publisher with another definition of the type (its MD5 differs): the message is not
+// decoded as if it were ours.
+TEST_F(RosbagReader, AnotherMessageDefinitionIsRefused) {
+  {
+    rosbag::Bag bag(file("md5.bag").string(), rosbag::bagmode::Write);
+    bag.write("/odom", test::recordTime(1.0), test::odometryMessage(1.0, {}));
+    bag.write("/odom", test::recordTime(2.0), test::odometryMessage(2.0, {}));
+    auto header = test::compactConnection<ros1::LaserScan>();
+    (*header)["md5sum"] = "0123456789abcdef0123456789abcdef";
+    bag.write("/scan", test::recordTime(1.5), test::scanMessage(fourBeams(1.5), "base_link"),
+              header);
+  }
+  const std::string e = readAll(file("md5.bag"), scanAndOdom());
+  EXPECT_TRUE(contains(e, "md5.bag: topic /scan, message 1: ")) << e;
+  EXPECT_TRUE(contains(e, "definition differs from sensor_msgs/LaserScan's")) << e;
+}
+
+// A PointCloud2 whose layout does not fit its data, or has no z.
+TEST_F(RosbagReader, InconsistentCloudsNameTheMessage) {
+  ros1::PointCloud2 short_data = test::cloudMessage(1.5, "base_link", {{1, 2, 3}, {4, 5, 6}});
+  short_data.data.resize(20);
+  ros1::PointCloud2 no_z = test::cloudMessage(1.6, "base_link", {{1, 2, 3}});
+  no_z.fields.pop_back();
+  for (const auto& [name, cloud, why] :
+       {std::tuple{"short.bag", short_data, "fewer than height * row_step"},
+        std::tuple{"no-z.bag", no_z, "no field z"}}) {
+    {
+      rosbag::Bag bag(file(name).string(), rosbag::bagmode::Write);
+      bag.write("/odom", test::recordTime(1.0), test::odometryMessage(1.0, {}));
+      bag.write("/odom", test::recordTime(2.0), test::odometryMessage(2.0, {}));
+      bag.write("/points", test::recordTime(1.5), cloud);
+    }
+    BagSource s;
+    s.cloud_topic = "/points";
+    s.odom_topic = "/odom";
+    const std::string e = readAll(file(name), s);
+    EXPECT_TRUE(contains(e, std::string(name) + ": topic /points, message 1: ")) << e;
+    EXPECT_TRUE(contains(e, why)) << e;
+  }
 }
 
 TEST_F(RosbagReader, BackwardsTimestampsNameTheTopicAndMessage) {
