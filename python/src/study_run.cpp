@@ -29,7 +29,8 @@ void registerStudyRun(py::module_& m) {
          const std::string& method, const std::optional<std::array<double, 3>>& initial_pose,
          const std::array<double, 2>& initial_sigma, const py::object& landmarks,
          const py::object& config, const std::string& preset, int threads,
-         const std::optional<std::uint64_t>& seed, const std::string& laser) {
+         const std::optional<std::uint64_t>& seed, const std::string& laser,
+         const py::object& estimate_path) {
         if (!map) throw ConfigError("map must be a bioloc.Map");
         LocalizationRunOptions run;
         run.method = parseLocalizationMethod(method);
@@ -39,6 +40,8 @@ void registerStudyRun(py::module_& m) {
         if (!landmarks.is_none()) run.landmarks = pathOf(landmarks);
         run.laser = parseLaserChoice(laser);
         const std::string log_path = pathOf(log);
+        const std::optional<std::string> estimate =
+            estimate_path.is_none() ? std::nullopt : std::optional<std::string>(pathOf(estimate_path));
         LocalizationRunResult r;
         {
           py::gil_scoped_release release;
@@ -49,6 +52,8 @@ void registerStudyRun(py::module_& m) {
           }
           r = runLocalization(*map, log_path, run);
           sortByStampWarning(r.trajectory);
+          // The TUM file `bioloc localize` would write: scoring it gives the CLI's numbers.
+          if (estimate) writeTum(*estimate, r.trajectory);
         }
         py::dict out;
         out["trajectory"] = trajectoryToNumpy(r.trajectory);
@@ -70,8 +75,10 @@ void registerStudyRun(py::module_& m) {
       py::arg("initial_pose") = py::none(),
       py::arg("initial_sigma") = std::array<double, 2>{0.3, 0.2}, py::arg("landmarks") = py::none(),
       py::arg("config") = py::none(), py::arg("preset") = "default", py::arg("threads") = 0,
-      py::arg("seed") = 0, py::arg("laser") = "auto",
-      "The run localize_log makes (same arguments, same poses), with its costs: a dict with\n"
+      py::arg("seed") = 0, py::arg("laser") = "auto", py::arg("estimate_path") = py::none(),
+      "The run localize_log makes (same arguments, same poses), with its costs. estimate_path:\n"
+      "also write the poses there as TUM, byte for byte what `bioloc localize` writes.\n"
+      "Returns a dict with\n"
       "trajectory (the structured array localize_log returns), scans, updates,\n"
       "odometry_messages, wall_s (whole run, reading the log included), setup_s (grids and\n"
       "initialization), update_s (inside the localizer's updates), reinitializations,\n"

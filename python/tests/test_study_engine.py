@@ -17,7 +17,17 @@ import pytest
 import bioloc
 from bioloc.study import run_study
 from bioloc.study.table import METRICS, metrics_from_evaluation
-from bioloc.study.task import write_tum
+
+
+def write_tum(path, trajectory):
+    """A TUM writer of its own, as frontend writeTum formats (%.6f positions, the yaw as a
+    quaternion with %.9f): the reference the study's estimates must match."""
+    from math import cos, sin
+
+    with open(path, "w") as f:
+        f.write("# timestamp x y z qx qy qz qw\n")
+        for t, x, y, yaw in trajectory.tolist():
+            f.write("%.6f %.6f %.6f 0 0 0 %.9f %.9f\n" % (t, x, y, sin(yaw / 2), cos(yaw / 2)))
 
 SPEC = """\
 name: engine-test
@@ -188,9 +198,10 @@ def test_resume_after_the_client_is_killed_and_a_worker_killed_mid_run(study_spe
             proc.communicate()
     assert killed is not None and not killed.is_running()
     assert proc.returncode == 1, stderr  # the broken case's runs failed
-    assert f"{done} already done" in stderr
+    assert f"{done} already done" in stderr, stderr[-2000:]
     assert "failed 4" in stderr and "12/12" in stderr  # the progress bar
-    assert stderr.count("  failed: ") == 4
+    listed = [line for line in stderr.splitlines() if line.startswith("  failed: ")]
+    assert len(listed) == 4 and all(" broken " in line for line in listed), stderr
     ids = [json.loads(line)["run_id"] for line in journal.read_text().splitlines()]
     assert len(ids) == 12 == len(set(ids))
     assert (out / "runs.csv").read_bytes() == (reference[0] / "runs.csv").read_bytes()

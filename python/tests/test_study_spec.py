@@ -193,17 +193,18 @@ def test_planning_two_thousand_runs_is_quick(tmp_path, data_dir):
 
 def test_the_estimate_is_written_as_the_cli_writes_it(tmp_path, case_dir, meta, cli):
     import bioloc
-    from bioloc.study.task import write_tum
 
-    trajectory = bioloc.localize_log(
+    result = bioloc.run_localization(
         bioloc.Map.load(case_dir / "map.yaml"), case_dir / "run.log", method="mcl",
         initial_pose=tuple(meta["initial_pose"]), initial_sigma=tuple(meta["initial_sigma"]),
-        threads=1, seed=3)
-    write_tum(tmp_path / "study.tum", trajectory)
+        threads=1, seed=3, estimate_path=tmp_path / "study.tum")
     subprocess.run([cli, "localize", "--case", str(case_dir), "--method", "mcl", "--seed", "3",
                     "--threads", "1", "--quiet", "--output", str(tmp_path / "cli.tum")],
                    check=True, capture_output=True)
     assert (tmp_path / "study.tum").read_bytes() == (tmp_path / "cli.tum").read_bytes()
+    assert result["scans"] == len(result["trajectory"]) == 2001
+    assert 0 < result["updates"] <= result["scans"]
+    assert result["update_s"] <= result["wall_s"]
 
 
 def test_output_checks_before_any_work(tmp_path):

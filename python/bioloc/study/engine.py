@@ -24,6 +24,9 @@ from .spec import SpecError, load_spec
 from .table import without_cost, write_table
 
 OUTPUT_FILES = ("runs.jsonl", "runs.csv", "spec.yaml")
+#: Times a run the cluster cancelled (not one that failed) is submitted before it is a
+#: failed row.
+RESUBMISSIONS = 3
 
 
 class StudyError(RuntimeError):
@@ -208,6 +211,8 @@ def _execute(plan: Plan, pending: list[PlannedRun], evaluation: dict, output: Pa
              worker_timeout, total, skipped, log) -> float:
     """Run `pending`, journaling each row as it comes; returns the seconds from the first
     submission to the last row."""
+    from concurrent.futures import CancelledError
+
     from distributed import wait
     from tqdm import tqdm
 
@@ -218,34 +223,52 @@ def _execute(plan: Plan, pending: list[PlannedRun], evaluation: dict, output: Pa
     bar = tqdm(total=total, initial=skipped, unit="run", desc="runs", file=log,
                disable=not progress, dynamic_ncols=True, smoothing=0.1)
     bar.set_postfix_str("failed 0")
-    futures = {}
+    futures = {}  # future -> (task, run, attempt)
     try:
         shipped = {}
-        if ship_cases:
-            for run in pending:
-                d = run.case.digest
-                if d not in shipped:
-                    data = {n: p.read_bytes() for n, p in run.case.files().items()}
-                    # In a list: scatter() of a dict would scatter each file on its own.
-                    shipped[d] = client.scatter([data], broadcast=True, hash=False)[0]
+
+        def case_data(run: PlannedRun):
+            """The case's files on the cluster (scattered again if the cluster lost them)."""
+            if not ship_cases:
+                return None
+            d = run.case.digest
+            if d not in shipped or shipped[d].status != "finished":
+                data = {n: p.read_bytes() for n, p in run.case.files().items()}
+                # In a list: scatter() of a dict would scatter each file on its own.
+                shipped[d] = client.scatter([data], broadcast=True, hash=False)[0]
+            return shipped[d]
+
+        def submit(run: PlannedRun, task: dict, attempt: int):
+            # Higher priority first: the workers take the runs in spec order.
+            f = client.submit(execute, task, case_data(run), pure=False,
+                              key=f"bioloc-run-{run.run_id}-{os.getpid()}-{time.time_ns()}",
+                              priority=-run.index)
+            futures[f] = (task, run, attempt)
+            return f
+
+        for run in pending:
+            case_data(run)
         # Import the task's module (the bioloc extension and its libraries) on every worker
         # now, so that start-up is not charged to the first run each worker gets.
         client.run(_warm_up)
         first_submit = time.perf_counter()
-        for run in pending:
-            task = _task(run, evaluation, plan.parameters)
-            # Higher priority first: the workers take the runs in spec order.
-            f = client.submit(execute, task, shipped.get(run.case.digest), pure=False,
-                              key=f"bioloc-run-{run.run_id}-{os.getpid()}-{time.time_ns()}",
-                              priority=-run.index)
-            futures[f] = task
-        remaining = set(futures)
+        remaining = {submit(run, _task(run, evaluation, plan.parameters), 1) for run in pending}
         no_worker_since = None
         with Journal(output / "runs.jsonl") as journal:
             while remaining:
-                done, remaining = wait(remaining, timeout=5, return_when="FIRST_COMPLETED")
+                try:
+                    done, remaining = wait(remaining, timeout=5, return_when="FIRST_COMPLETED")
+                except CancelledError:
+                    # The cluster dropped some tasks, e.g. when a dying worker took the only
+                    # copy of their inputs with it: take those out and handle them below.
+                    done = {f for f in remaining if f.cancelled()}
+                    remaining -= done
                 for f in done:
-                    row = _row_of(f, futures[f])
+                    task, run, attempt = futures[f]
+                    if f.cancelled() and attempt < RESUBMISSIONS:
+                        remaining.add(submit(run, task, attempt + 1))
+                        continue
+                    row = _row_of(f, task)
                     journal.append(row if timing else without_cost(row))
                     if row["status"] != "ok":
                         failed += 1
@@ -259,7 +282,7 @@ def _execute(plan: Plan, pending: list[PlannedRun], evaluation: dict, output: Pa
                         no_worker_since = time.monotonic()
                     elif time.monotonic() - no_worker_since > worker_timeout:
                         for f in remaining:
-                            row = dict(futures[f]["row"], status="failed",
+                            row = dict(futures[f][0]["row"], status="failed",
                                        error=f"no worker for {worker_timeout:.0f} s")
                             journal.append(row)
                             failed += 1
