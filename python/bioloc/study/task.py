@@ -1,8 +1,8 @@
 """One run as one Dask task: what a worker executes. It knows the library, not Dask.
 
 The task gets plain data (paths, the method, the parameters, the seed), runs the
-localizer through the Python module with one thread, has it write the estimate as TUM
-and scores that file, as `bioloc compare` does, and returns one table row. Anything the run
+localizer through the Python module with one thread, writes the estimate as TUM and
+scores that file, as `bioloc compare` does, and returns one table row. Anything the run
 raises becomes a `failed` row with its one-line error, so a bad run never stops a study.
 """
 
@@ -15,6 +15,7 @@ import socket
 import tempfile
 import time
 from collections import OrderedDict
+from math import cos, sin
 from pathlib import Path
 
 from .table import metrics_from_evaluation
@@ -37,6 +38,22 @@ def _map(path: Path, digest: str):
 
 
 _verified: set[str] = set()
+
+# The estimate is a scratch file, read back at once and deleted: in memory (tmpfs) when
+# there is one. run_localization(estimate_path=) would write it too, but durably (fsync),
+# which costs more than scoring it.
+_SCRATCH = "/dev/shm" if os.access("/dev/shm", os.W_OK) else None
+
+
+def write_tum(path: Path, trajectory) -> None:
+    """The estimate as `bioloc localize` writes it (frontend writeTum: %.6f positions, the
+    yaw as a quaternion with %.9f), so scoring the file gives the CLI's numbers."""
+    line = "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n"
+    # tolist() first: formatting Python floats is several times faster than numpy scalars.
+    text = "".join(line % (t, x, y, sin(yaw / 2.0), cos(yaw / 2.0))
+                   for t, x, y, yaw in trajectory.tolist())
+    with open(path, "w") as f:
+        f.write("# timestamp x y z qx qy qz qw\n" + text)
 
 
 def _shipped_case(digest: str, files: dict[str, bytes]) -> Path:
@@ -100,7 +117,7 @@ def execute(task: dict, shipped: dict[str, bytes] | None = None) -> dict:
         files = {name: root / name for name in case["files"]} if shipped else {
             name: Path(p) for name, p in case["files"].items()}
         landmarks = files.get("landmarks.txt")
-        with tempfile.TemporaryDirectory(prefix="bioloc-run-") as tmp:
+        with tempfile.TemporaryDirectory(prefix="bioloc-run-", dir=_SCRATCH) as tmp:
             # Score the estimate as `bioloc localize` writes it, as `bioloc compare` does.
             estimate = Path(tmp) / "estimate.tum"
             result = bioloc.run_localization(
@@ -108,7 +125,8 @@ def execute(task: dict, shipped: dict[str, bytes] | None = None) -> dict:
                 method=task["algorithm"],
                 initial_pose=case["initial_pose"], initial_sigma=case["initial_sigma"],
                 landmarks=landmarks, config=task["config"] or None, preset=task["preset"],
-                threads=1, seed=task["seed"], laser=case["laser"], estimate_path=estimate)
+                threads=1, seed=task["seed"], laser=case["laser"])
+            write_tum(estimate, result["trajectory"])
             ev = bioloc.evaluate(estimate, files["groundtruth.tum"], files["meta.json"],
                                  **task["evaluation"])
         row["status"] = "ok"
