@@ -16,7 +16,7 @@ import pytest
 
 import bioloc
 from bioloc.study import run_study
-from bioloc.study.table import METRICS, metrics_from_evaluation
+from bioloc.study.table import metrics_from_evaluation
 
 
 def write_tum(path, trajectory):

@@ -1,7 +1,5 @@
 """bioloc.study without a cluster: spec checks, planning, run ids, the journal."""
 
-import json
-import os
 import subprocess
 import sys
 import textwrap

@@ -20,7 +20,7 @@ from pathlib import Path
 from .atomic import Journal, read_journal, write_atomically
 from .cases import Case, prepare_cases
 from .plan import Plan, PlannedRun, make_plan
-from .spec import SpecError, load_spec
+from .spec import load_spec
 from .table import without_cost, write_table
 
 OUTPUT_FILES = ("runs.jsonl", "runs.csv", "spec.yaml")
@@ -299,7 +299,9 @@ def _execute(plan: Plan, pending: list[PlannedRun], evaluation: dict, output: Pa
 
 
 def _warm_up() -> None:
-    import bioloc.study.task  # noqa: F401
+    import importlib
+
+    importlib.import_module("bioloc.study.task")
 
 
 def _row_of(future, task: dict) -> dict:

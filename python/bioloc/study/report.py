@@ -13,7 +13,7 @@ import math
 from pathlib import Path
 
 from .atomic import write_atomically
-from .table import IDENTITY, STATUS, read_table
+from .table import IDENTITY, read_table
 
 FIGURES = ("errors.png", "pareto.png", "convergence.png", "recovery.png")
 

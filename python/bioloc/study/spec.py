@@ -364,7 +364,7 @@ def _grid(check: _Checker, raw: Any, names: dict) -> Grid:
                 check.fail(key, "a parameter is section.key with section one of: "
                            + ", ".join(sorted(names)))
             if param not in names[section]:
-                check.fail(key, f"unknown parameter (see bioloc localize --dump-config)")
+                check.fail(key, "unknown parameter (see bioloc localize --dump-config)")
             if not isinstance(values, list) or not values:
                 check.fail(key, "must be a non-empty list of values")
             for i, v in enumerate(values):
