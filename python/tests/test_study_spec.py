@@ -1,5 +1,6 @@
 """bioloc.study without a cluster: spec checks, planning, run ids, the journal."""
 
+import os
 import subprocess
 import sys
 import textwrap
@@ -231,3 +232,27 @@ def test_an_unreachable_scheduler_is_reported_before_any_work(issue_spec, tmp_pa
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and "tcp://127.0.0.1:1" in lines[0] and "cannot reach" in lines[0]
     assert not out.exists()
+
+
+def test_generated_cases_are_made_once_and_cached(tmp_path, cli):
+    os.environ.setdefault("BIOLOC_CLI", cli)
+    spec = write(tmp_path, """\
+        cases:
+          - {simulate: {world: maze, scenario: kidnap, seeds: [4], duration: 20, beams: 60},
+             landmarks_from: {run_seed: 40}}
+        methods: [{method: posecell}]
+        """)
+    loaded = load_spec(spec)
+    cache = tmp_path / "cases"
+    (case,) = prepare_cases(loaded, cache)
+    assert case.name == "sim-maze-kidnap-s4" and case.scenario == "kidnap"
+    assert case.root.parent == cache and case.kidnaps == 2
+    # The view cells come from `bioloc map` over a second run through the same world.
+    assert case.landmarks.name == "landmarks.txt" and case.landmarks.parent != case.root
+    assert case.landmarks.read_text().startswith("bioloc-landmarks 1")
+    made = sorted(p.name for p in cache.iterdir())
+    stamps = {p: p.stat().st_mtime_ns for p in cache.rglob("*")}
+    (again,) = prepare_cases(load_spec(spec), cache)
+    assert again == case
+    assert sorted(p.name for p in cache.iterdir()) == made
+    assert {p: p.stat().st_mtime_ns for p in cache.rglob("*")} == stamps
