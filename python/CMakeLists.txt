@@ -60,7 +60,8 @@ if(BIOLOC_BUILD_TESTS AND BIOLOC_BUILD_APPS)
       "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};BIOLOC_CLI=$<TARGET_FILE:bioloc>;BIOLOC_DATA_DIR=${PROJECT_SOURCE_DIR}/data;PYTHONDONTWRITEBYTECODE=1")
   add_test(NAME python_module
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
-                   --ignore-glob=*/test_study*.py ${CMAKE_CURRENT_SOURCE_DIR}/tests
+                   --ignore-glob=${CMAKE_CURRENT_SOURCE_DIR}/tests/test_study*.py
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tests
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(python_module PROPERTIES ENVIRONMENT "${bioloc_python_test_env}"
                                                 TIMEOUT 300)
