@@ -1,6 +1,7 @@
 # FindRosbagStorage: ROS 1 bag reading and writing as Debian packages it (librosbag-storage-dev,
 # pulled in by librosbag-dev) plus the generated message headers bioloc reads
-# (libsensor-msgs-dev, libnav-msgs-dev, libtf2-msgs-dev).
+# (libsensor-msgs-dev, libnav-msgs-dev, libtf2-msgs-dev), and libbz2 (libbz2-dev, a dependency of
+# librosbag-storage-dev) for bioloc's own check of compressed chunks.
 #
 # Why not Debian's own package files: rosbag_storageConfig.cmake loads pluginlib's ament
 # configuration (which runs Debian's Python with ament_package) and the message packages'
@@ -30,7 +31,7 @@ foreach(_dir _header IN ZIP_LISTS _rosbag_nested _rosbag_nested_headers)
 endforeach()
 
 set(_rosbag_libraries rosbag_storage roslz4 rostime cpp_common roscpp_serialization
-                      console_bridge)
+                      console_bridge bz2)
 set(_rosbag_library_vars)
 foreach(_lib ${_rosbag_libraries})
   find_library(RosbagStorage_${_lib}_LIBRARY ${_lib})

@@ -152,6 +152,11 @@ BagFile::BagFile(const fs::path& path) : path_(path), impl_(std::make_unique<Imp
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   refuseNonRegular(path);
   checkBagStructure(path);  // before rosbag, which trusts lengths and offsets
+  // Every rosbag::Bag loads its encryption plugin library through pluginlib (dlopen) and
+  // unloads it when destroyed: tens of milliseconds per bag, most of a small bag's reading
+  // time. One Bag that lives as long as the process keeps the library loaded for the others.
+  static const rosbag::Bag* const keep_plugins_loaded = new rosbag::Bag();
+  (void)keep_plugins_loaded;
   try {
     impl_->bag.open(path.string(), rosbag::bagmode::Read);
   } catch (const rosbag::BagUnindexedException&) {

@@ -9,7 +9,11 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
+
+#include <bzlib.h>
+#include <roslz4/lz4s.h>
 
 #include "bioloc/core/error.hpp"
 
@@ -116,31 +120,71 @@ class Checker {
 
   std::uint8_t op(const Record& r) const { return field<std::uint8_t>(r, "op"); }
 
-  // The records inside an uncompressed chunk's data: each one complete.
-  void checkChunkContents(const Record& chunk) {
-    for (std::uint64_t p = chunk.data_offset; p < chunk.end();) {
-      const Record r = record(p, chunk.end(), "record inside a chunk");
-      const std::uint8_t o = op(r);
-      if (o != kOpMessage && o != kOpConnection)
-        fail(p, "corrupt chunk (a record of another kind)");
-      p = r.end();
+  // The records of a chunk's uncompressed data, each complete: the offsets of its message
+  // records (where the index may point).
+  std::set<std::uint64_t> chunkRecords(const Record& chunk, const std::string& data) const {
+    std::set<std::uint64_t> messages;
+    const std::uint64_t n = data.size();
+    for (std::uint64_t p = 0; p < n;) {
+      std::uint32_t header = 0, size = 0;
+      if (n - p < 8) fail(chunk.offset, "corrupt chunk (a truncated record inside it)");
+      std::memcpy(&header, data.data() + p, 4);
+      if (header > n - p - 8) fail(chunk.offset, "corrupt chunk (a truncated record inside it)");
+      std::map<std::string, std::string> f;
+      for (std::uint64_t q = p + 4; q < p + 4 + header;) {
+        std::uint32_t len = 0;
+        if (p + 4 + header - q < 4) fail(chunk.offset, "corrupt chunk (a bad record header)");
+        std::memcpy(&len, data.data() + q, 4);
+        if (len > p + 4 + header - q - 4) fail(chunk.offset, "corrupt chunk (a bad record header)");
+        const std::string field = data.substr(q + 4, len);
+        const std::size_t eq = field.find('=');
+        if (eq == std::string::npos) fail(chunk.offset, "corrupt chunk (a bad record header)");
+        f[field.substr(0, eq)] = field.substr(eq + 1);
+        q += 4 + len;
+      }
+      std::memcpy(&size, data.data() + p + 4 + header, 4);
+      if (size > n - p - 8 - header)
+        fail(chunk.offset, "corrupt chunk (a truncated record inside it)");
+      const auto o = f.find("op");
+      if (o == f.end() || o->second.size() != 1)
+        fail(chunk.offset, "corrupt chunk (a record without op)");
+      if (o->second[0] == static_cast<char>(kOpMessage)) {
+        messages.insert(p);
+      } else if (o->second[0] != static_cast<char>(kOpConnection)) {
+        fail(chunk.offset, "corrupt chunk (a record of another kind)");
+      }
+      p += 8 + header + size;
     }
+    return messages;
   }
 
-  void checkChunk(const Record& r) {
+  // A chunk's data, decompressed as rosbag would, into the size the chunk declares.
+  std::string chunkData(const Record& r) {
     const auto c = r.fields.find("compression");
     const std::uint64_t size = field<std::uint32_t>(r, "size");
     if (c == r.fields.end()) fail(r.offset, "corrupt chunk: no compression field");
     if (c->second == "none") {
       if (size != r.data_size) fail(r.offset, "corrupt chunk: its size disagrees with its data");
-      checkChunkContents(r);
-    } else if (c->second == "bz2" || c->second == "lz4") {
-      if (size > kMaxChunkSize || size > kMaxChunkRatio * (r.data_size + 1)) {
-        fail(r.offset, "corrupt chunk: an implausible uncompressed size");
-      }
-    } else {
+      return read(r.data_offset, r.data_size);
+    }
+    if (c->second != "bz2" && c->second != "lz4") {
       fail(r.offset, "unknown chunk compression '" + c->second + "'");
     }
+    if (size > kMaxChunkSize || size > kMaxChunkRatio * (r.data_size + 1)) {
+      fail(r.offset, "corrupt chunk: an implausible uncompressed size");
+    }
+    std::string in = read(r.data_offset, r.data_size);
+    std::string out(size, '\0');
+    unsigned int produced = static_cast<unsigned int>(size);
+    const bool ok =
+        c->second == "bz2"
+            ? BZ2_bzBuffToBuffDecompress(out.data(), &produced, in.data(),
+                                         static_cast<unsigned int>(in.size()), 0, 0) == BZ_OK
+            : roslz4_buffToBuffDecompress(in.data(), static_cast<unsigned int>(in.size()),
+                                          out.data(), &produced) == ROSLZ4_OK;
+    if (!ok || produced != size)
+      fail(r.offset, "corrupt chunk: its " + c->second + " data does not decompress");
+    return out;
   }
 
   void check() {
@@ -164,8 +208,9 @@ class Checker {
     }
     // The top-level records, to the end of the file: chunks and their index records, then
     // from index_pos the connection and chunk info records.
-    std::map<std::uint64_t, std::uint64_t> chunk_sizes;  // chunk offset -> uncompressed size
-    std::optional<std::uint64_t> chunk_size;             // of the chunk the index follows
+    std::set<std::uint64_t> chunk_offsets;
+    std::set<std::uint64_t> chunk_messages;  // message offsets in the chunk the index follows
+    bool in_chunk = false;
     std::uint32_t seen_connections = 0, seen_chunk_infos = 0;
     bool index_found = false;
     for (std::uint64_t p = header.end(); p < end;) {
@@ -174,19 +219,21 @@ class Checker {
       const std::uint8_t o = op(r);
       if (!index_found) {
         if (o == kOpChunk) {
-          checkChunk(r);
-          chunk_size = field<std::uint32_t>(r, "size");
-          chunk_sizes[p] = *chunk_size;
+          chunk_messages = chunkRecords(r, chunkData(r));
+          chunk_offsets.insert(p);
+          in_chunk = true;
         } else if (o == kOpIndex) {
           const std::uint32_t count = field<std::uint32_t>(r, "count");
-          if (!chunk_size || r.data_size != std::uint64_t{count} * 12) {
+          if (!in_chunk || r.data_size != std::uint64_t{count} * 12) {
             fail(p, "corrupt index record");
           }
           const std::string entries = read(r.data_offset, r.data_size);
           for (std::uint32_t k = 0; k < count; ++k) {
             std::uint32_t offset = 0;
             std::memcpy(&offset, entries.data() + 12 * std::size_t{k} + 8, 4);
-            if (offset >= *chunk_size) fail(p, "corrupt index record (an offset beyond its chunk)");
+            if (chunk_messages.count(offset) == 0) {
+              fail(p, "corrupt index record (an offset that is not a message in its chunk)");
+            }
           }
         } else {
           fail(p, "corrupt bag (an unexpected record before the index)");
@@ -198,7 +245,7 @@ class Checker {
         ++seen_chunk_infos;
         const std::uint64_t at = field<std::uint64_t>(r, "chunk_pos");
         const std::uint32_t count = field<std::uint32_t>(r, "count");
-        if (chunk_sizes.count(at) == 0 || r.data_size != std::uint64_t{count} * 8) {
+        if (chunk_offsets.count(at) == 0 || r.data_size != std::uint64_t{count} * 8) {
           fail(p, "corrupt chunk info record");
         }
       } else {
