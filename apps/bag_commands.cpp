@@ -6,6 +6,7 @@
 
 #include "bioloc/core/error.hpp"
 #include "bioloc/frontend/rosbag_localization.hpp"
+#include "bioloc/maps/z_reference.hpp"
 #include "command_files.hpp"
 #include "option_checks.hpp"
 
@@ -74,13 +75,28 @@ void addBagSourceOptions(CLI::App* sub, BagOptions& o) {
       ->check(finiteNumber());
   sub->add_flag("--cloud-ground", p.ground.enabled,
                 "--cloud-topic: remove the ground plane (RANSAC) before the height band");
+  sub->add_option_function<std::string>(
+         "--cloud-z-reference", [&p](const std::string& v) { p.z_reference = parseZReference(v); },
+         "--cloud-topic: band heights absolute (robot frame z) or ground (above the local "
+         "ground, as project-scan --z-reference)")
+      ->check(CLI::IsMember({"absolute", "ground"}))
+      ->default_str("absolute");
+  sub->add_option("--cloud-max-slope", p.local_ground.surface.max_slope_deg,
+                  "--cloud-topic, --cloud-z-reference ground: steeper is no ground, degrees")
+      ->capture_default_str()
+      ->check(finiteIn(0.0, 89.999, true, "a number of degrees in (0, 90)"));
+  sub->add_option("--cloud-ground-cell", p.local_ground.cell_size,
+                  "--cloud-topic, --cloud-z-reference ground: cell of the lowest-point grid, m")
+      ->capture_default_str()
+      ->check(positiveNumber());
 }
 
 std::string bagSourceHelp() {
   return "ROS 1 bags (docs/ROSBAG.md; `bioloc info FILE.bag` lists the topics):\n"
          "  scans     --scan-topic T (sensor_msgs/LaserScan), or --cloud-topic T\n"
          "            (sensor_msgs/PointCloud2) projected as `project-scan` does, with its\n"
-         "            options spelled --cloud-z-min, --cloud-z-max, --cloud-beams, ...\n"
+         "            options spelled --cloud-z-min, --cloud-z-max, --cloud-beams, ...,\n"
+         "            --cloud-z-reference ground for a band above the local ground\n"
          "  odometry  --odom-topic T (nav_msgs/Odometry), or the --odom-frame -> --base-frame\n"
          "            transform on /tf; interpolated at each scan's header stamp. Scans\n"
          "            outside the odometry's time span are skipped and counted.\n"
