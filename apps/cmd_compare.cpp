@@ -1,6 +1,7 @@
 // `bioloc compare`: run both localizers on a case, evaluate, tabulate and plot.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -91,11 +92,26 @@ void plot(const fs::path& results_dir, bool quiet) {
     return;
   }
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const ChildExit done = runChild({python, script.string(), results_dir.string()}, quiet);
+  // The script reads the map and trajectories through the Python module: this build's.
+  std::vector<std::string> environment;
+  if (const fs::path module = findPythonModuleDir(); !module.empty()) {
+    std::string path = "PYTHONPATH=" + module.string();
+    if (const char* old = std::getenv("PYTHONPATH"); old != nullptr && *old != '\0') {
+      path += ":";
+      path += old;
+    }
+    environment.push_back(path);
+  }
+  const ChildExit done =
+      runChild({python, script.string(), results_dir.string()}, quiet, environment);
   if (!done.started) {
     std::fprintf(stderr, "bioloc: warning: no figures: cannot run %s\n", python.c_str());
   } else if (done.exit_code == 3) {
     std::fprintf(stderr, "bioloc: warning: no figures: plotting needs python3-matplotlib\n");
+  } else if (done.exit_code == 4) {
+    std::fprintf(stderr,
+                 "bioloc: warning: no figures: plotting needs the Python module bioloc (build "
+                 "the target bioloc_python)\n");
   } else if (done.exit_code != 0) {
     std::fprintf(stderr, "bioloc: warning: no figures: %s failed (%s %d)\n",
                  script.filename().c_str(), done.signal != 0 ? "signal" : "exit code",
@@ -156,7 +172,7 @@ void registerCompare(CLI::App& app, CommandRegistry& registry) {
   sub->add_flag("--quiet", o->quiet, "No progress display");
   registry.add(sub, [o] {
     o->study.methods = splitList(o->methods);
-    for (const std::string& m : o->study.methods) parseLocalizationMethod(m);
+    for (const std::string& m : o->study.methods) (void)parseLocalizationMethod(m);
     o->study.laser = parseLaserChoice(o->laser);
     o->study.config = localizationPreset(o->preset);
     if (!o->config.empty()) applyConfigYaml(o->config, o->study.config);

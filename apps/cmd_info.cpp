@@ -9,11 +9,11 @@
 
 #include "bag_commands.hpp"
 #include "bioloc/core/error.hpp"
+#include "bioloc/core/occupancy_grid.hpp"
 #include "bioloc/frontend/case_directory.hpp"
 #include "bioloc/frontend/log_summary.hpp"
 #include "bioloc/frontend/tum_io.hpp"
 #include "bioloc/maps/map_loader.hpp"
-#include "bioloc/maps/occupancy_grid.hpp"
 #include "bioloc/maps/octomap_ground.hpp"
 #include "bioloc/maps/octomap_height_histogram.hpp"
 #include "bioloc/maps/octomap_reader.hpp"

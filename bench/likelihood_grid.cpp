@@ -8,9 +8,9 @@
 
 #include <cmath>
 
-#include "bioloc/maps/distance_transform.hpp"
-#include "bioloc/maps/likelihood_grid_builder.hpp"
-#include "bioloc/maps/occupancy_grid.hpp"
+#include "bioloc/core/distance_transform.hpp"
+#include "bioloc/core/likelihood_grid_builder.hpp"
+#include "bioloc/core/occupancy_grid.hpp"
 
 namespace {
 

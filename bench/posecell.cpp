@@ -22,8 +22,8 @@
 #include <tbb/global_control.h>
 #include <tsl/robin_map.h>
 
-#include "bioloc/core/posecell/axis_pass.hpp"
-#include "bioloc/core/posecell/gaussian_spread.hpp"
+#include "bioloc/core/posecell/detail/axis_pass.hpp"
+#include "bioloc/core/posecell/detail/gaussian_spread.hpp"
 #include "posecell_world.hpp"
 #include "tracking_replay.hpp"
 

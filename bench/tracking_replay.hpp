@@ -8,12 +8,12 @@
 #include <vector>
 
 #include "bench_data.hpp"
+#include "bioloc/core/likelihood_grid_builder.hpp"
 #include "bioloc/core/pose2d.hpp"
 #include "bioloc/core/posecell/pose_cell_network.hpp"
 #include "bioloc/frontend/carmen_reader.hpp"
 #include "bioloc/frontend/case_directory.hpp"
 #include "bioloc/frontend/localization_config.hpp"
-#include "bioloc/maps/likelihood_grid_builder.hpp"
 #include "bioloc/maps/map_loader.hpp"
 
 namespace bench {

@@ -5,8 +5,9 @@
 # build/demo/<case>/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# Only the CLI: the tests and benchmarks are for scripts/test.sh.
-if ! BIOLOC_TARGETS=bioloc bash scripts/build.sh > build-demo.log 2>&1; then
+# Only the CLI and the Python module its figures are drawn with: the tests and benchmarks
+# are for scripts/test.sh.
+if ! BIOLOC_TARGETS="bioloc bioloc_python" bash scripts/build.sh > build-demo.log 2>&1; then
   cat build-demo.log
   exit 1
 fi

@@ -3,12 +3,11 @@
 
 Usage: plot_case.py CASE_DIR OUT.png [--estimate LABEL=EST.tum ...] [--title TEXT]
 
-Reads the ROS map (YAML + PGM) and TUM trajectories the bioloc tools write; needs only
-Python 3 and matplotlib (Debian: python3-matplotlib).
+Reads the ROS map and TUM trajectories through the Python module bioloc; needs matplotlib
+(Debian: python3-matplotlib).
 """
 import argparse
 import os
-import re
 import sys
 
 import matplotlib
@@ -17,47 +16,36 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def read_map_yaml(path):
-    text = open(path).read()
-    def value(key):
-        m = re.search(r"^%s:\s*(.+)$" % key, text, re.M)
-        if not m:
-            sys.exit("%s: missing key '%s'" % (path, key))
-        return m.group(1).strip()
-    image = value("image").strip("\"'")
-    origin = [float(v) for v in value("origin").strip("[]").split(",")]
-    return os.path.join(os.path.dirname(path), image), float(value("resolution")), origin
+# bioloc compare reads these exit codes as "matplotlib is missing" and "the module is".
+EXIT_NO_MATPLOTLIB = 3
+EXIT_NO_MODULE = 4
 
 
-def read_pgm(path):
-    data = open(path, "rb").read()
-    tokens, pos = [], 0
-    while len(tokens) < 4:
-        while data[pos:pos + 1].isspace():
-            pos += 1
-        if data[pos:pos + 1] == b"#":
-            pos = data.index(b"\n", pos)
-            continue
-        start = pos
-        while not data[pos:pos + 1].isspace():
-            pos += 1
-        tokens.append(data[start:pos])
-    if tokens[0] != b"P5":
-        sys.exit("%s: only binary PGM (P5) is drawn" % path)
-    width, height = int(tokens[1]), int(tokens[2])
-    pixels = data[pos + 1:pos + 1 + width * height]
-    return [list(pixels[r * width:(r + 1) * width]) for r in range(height)], width, height
+def load_bioloc():
+    """The Python module bioloc: on PYTHONPATH (bioloc compare sets it), else the build tree
+    beside these scripts (build/python, after building the target bioloc_python)."""
+    try:
+        import bioloc
+    except ImportError:
+        here = os.path.dirname(os.path.abspath(__file__))
+        sys.path.insert(0, os.path.join(here, os.pardir, "build", "python"))
+        try:
+            import bioloc
+        except ImportError:
+            print("%s: needs the Python module bioloc (build the target bioloc_python, or "
+                  "set PYTHONPATH to <build>/python)" % os.path.basename(sys.argv[0]),
+                  file=sys.stderr)
+            sys.exit(EXIT_NO_MODULE)
+    return bioloc
 
 
-def read_tum(path):
-    xs, ys = [], []
-    for line in open(path):
-        if line.startswith("#") or not line.strip():
-            continue
-        f = line.split()
-        xs.append(float(f[1]))
-        ys.append(float(f[2]))
-    return xs, ys
+def map_image(bioloc, case):
+    """A case's map as (pixels, extent): the PGM's grey values, row 0 at the top, and the
+    [x_min, x_max, y_min, y_max] it covers in metres, for matplotlib's imshow."""
+    m = bioloc.Map.load(os.path.join(case, "map.yaml"))
+    rows, cols = m.shape
+    x0, y0 = m.origin
+    return m.occupancy, [x0, x0 + cols * m.resolution, y0, y0 + rows * m.resolution]
 
 
 def main():
@@ -68,20 +56,20 @@ def main():
     parser.add_argument("--title", default=None)
     args = parser.parse_args()
 
-    image, resolution, origin = read_map_yaml(os.path.join(args.case, "map.yaml"))
-    pixels, width, height = read_pgm(image)
-    extent = [origin[0], origin[0] + width * resolution, origin[1], origin[1] + height * resolution]
+    bioloc = load_bioloc()
+    pixels, extent = map_image(bioloc, args.case)
     aspect = (extent[3] - extent[2]) / max(extent[1] - extent[0], 1e-9)
     fig, ax = plt.subplots(figsize=(10, max(3.0, 10 * aspect)))
     ax.imshow(pixels, cmap="gray", vmin=0, vmax=255, extent=extent, interpolation="nearest")
-    gx, gy = read_tum(os.path.join(args.case, "groundtruth.tum"))
+    truth = bioloc.read_tum(os.path.join(args.case, "groundtruth.tum"))
+    gx, gy = truth["x"], truth["y"]
     ax.plot(gx, gy, color="tab:red", lw=0.8, label="ground truth")
     ax.plot(gx[:1], gy[:1], "o", color="gold", ms=7, label="start")
     ax.plot(gx[-1:], gy[-1:], "s", color="tab:red", ms=6, label="end")
     for spec in args.estimate:
         label, _, path = spec.partition("=")
-        ex, ey = read_tum(path)
-        ax.plot(ex, ey, lw=0.7, label=label)
+        estimate = bioloc.read_tum(path)
+        ax.plot(estimate["x"], estimate["y"], lw=0.7, label=label)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_title(args.title or os.path.basename(os.path.normpath(args.case)))

@@ -9,7 +9,8 @@ Writes into RESULTS_DIR:
   convergence.png   the first minute on a log scale, for global cases (Fig. 4)
   kidnap.png        x, y and error over time with the kidnap times marked, and
                     view-cell injection events where a run logged them (Fig. 5)
-Needs Python 3 and matplotlib (Debian: python3-matplotlib).
+Needs matplotlib (Debian: python3-matplotlib) and the Python module bioloc, which reads
+the map and trajectories.
 """
 import csv
 import json
@@ -27,7 +28,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_case import read_map_yaml, read_pgm, read_tum  # noqa: E402
+from plot_case import load_bioloc, map_image  # noqa: E402
+
+bioloc = load_bioloc()
 
 COLORS = {"posecell": "tab:blue", "mcl": "tab:orange"}
 
@@ -42,15 +45,9 @@ def read_errors(path):
 
 
 def read_tum_full(path):
-    t, x, y = [], [], []
-    for line in open(path):
-        if line.startswith("#") or not line.strip():
-            continue
-        f = line.split()
-        t.append(float(f[0]))
-        x.append(float(f[1]))
-        y.append(float(f[2]))
-    return t, x, y
+    """(stamps, xs, ys) of a TUM file."""
+    t = bioloc.read_tum(path)
+    return t["stamp"], t["x"], t["y"]
 
 
 def main():
@@ -65,17 +62,15 @@ def main():
     t0 = read_tum_full(os.path.join(case, "groundtruth.tum"))[0][0]
 
     # Fig. 1: the map with the true and estimated trajectories.
-    image, resolution, origin = read_map_yaml(os.path.join(case, "map.yaml"))
-    pixels, width, height = read_pgm(image)
-    extent = [origin[0], origin[0] + width * resolution, origin[1], origin[1] + height * resolution]
+    pixels, extent = map_image(bioloc, case)
     aspect = (extent[3] - extent[2]) / max(extent[1] - extent[0], 1e-9)
     fig, ax = plt.subplots(figsize=(10, max(3.0, 10 * aspect)))
     ax.imshow(pixels, cmap="gray", vmin=0, vmax=255, extent=extent, interpolation="nearest")
-    gx, gy = read_tum(os.path.join(case, "groundtruth.tum"))
+    _, gx, gy = read_tum_full(os.path.join(case, "groundtruth.tum"))
     ax.plot(gx, gy, color="tab:red", lw=1.0, label="ground truth")
     ax.plot(gx[:1], gy[:1], "o", color="gold", ms=8, label="start")
     for m in methods:
-        ex, ey = read_tum(os.path.join(out, first[m]["estimate"]))
+        _, ex, ey = read_tum_full(os.path.join(out, first[m]["estimate"]))
         ax.plot(ex, ey, lw=0.7, color=COLORS.get(m), label=m)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")

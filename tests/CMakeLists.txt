@@ -39,6 +39,10 @@ if(TARGET test_rosbag)
 endif()
 if(TARGET test_apps)
   add_dependencies(test_apps bioloc)
+  # compare's figures are drawn through the Python module (cli_compare_figures_test.cpp).
+  if(TARGET bioloc_python)
+    add_dependencies(test_apps bioloc_python)
+  endif()
 endif()
 
 # A deliberate race for the TSan job to catch (scripts/sanitize.sh); never in other builds.

@@ -1,7 +1,6 @@
 #include "bioloc/core/localization_driver.hpp"
 
 #include <chrono>
-#include <cmath>
 
 namespace bioloc {
 
@@ -13,14 +12,11 @@ StampedPose LocalizationDriver::processScan(const Pose2D& odom_pose, const Laser
   // The motion is expressed in the robot frame of the last update, which is what both
   // localizers' motion models take.
   const Pose2D motion = has_update_ ? between(last_update_odom_, odom_pose) : Pose2D{};
-  const bool moved_enough = std::hypot(motion.x, motion.y) >= gate_.min_distance ||
-                            std::abs(motion.theta) >= gate_.min_angle;
-  last_scan_updated_ = !has_update_ || moved_enough;
+  last_scan_updated_ = !has_update_ || gate_.admits(motion);
   if (!last_scan_updated_) return {scan.stamp, compose(last_estimate_.pose, motion)};
 
   const auto start = std::chrono::steady_clock::now();
-  localizer_.update(motion, scan);
-  last_estimate_ = localizer_.estimate();
+  last_estimate_ = localizer_.update(motion, scan);
   update_seconds_ +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ++updates_;

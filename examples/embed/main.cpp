@@ -3,15 +3,13 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <optional>
 #include <variant>
 
-#include "bioloc/core/localization_driver.hpp"
-#include "bioloc/core/posecell/pose_cell_localizer.hpp"
+#include "bioloc/bioloc.hpp"
 #include "bioloc/frontend/carmen_reader.hpp"
-#include "bioloc/frontend/localization_config.hpp"
 #include "bioloc/frontend/tum_io.hpp"
-#include "bioloc/maps/likelihood_grid_builder.hpp"
 #include "bioloc/maps/map_loader.hpp"
 
 namespace {
@@ -32,11 +30,11 @@ int run(int argc, char** argv) {
     return 2;
   }
   const bioloc::OccupancyGrid map = bioloc::loadMap(argv[1]);
-  const bioloc::LocalizationConfig config = bioloc::localizationPreset("default");
-  const bioloc::LikelihoodGrid field = bioloc::buildLikelihoodField(map, config.posecell.field);
-  bioloc::PoseCellLocalizer localizer(field, field, map.freeMask(), config.posecell.network);
-  localizer.initializeGlobal();  // no prior: the robot could be anywhere
-  bioloc::LocalizationDriver driver(localizer, config.posecell.gate);
+  const std::unique_ptr<bioloc::MapLocalizer> localizer = bioloc::makeLocalizer(
+      bioloc::LocalizationMethod::PoseCell, bioloc::localizationPreset("default"), map);
+  localizer->initializeGlobal();  // no prior: the robot could be anywhere
+  // The driver turns odometry poses into motions and skips scans inside the method's gate.
+  bioloc::LocalizationDriver driver(*localizer, localizer->gate());
   const bioloc::Trajectory truth = argc > 3 ? bioloc::readTum(argv[3]) : bioloc::Trajectory{};
 
   bioloc::carmen::LogReader log(argv[2]);

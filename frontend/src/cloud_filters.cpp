@@ -1,16 +1,17 @@
-// The only translation unit that includes PCL's filter and segmentation headers.
+// The only translation unit that includes PCL's filter and sample-consensus headers.
+// The ground plane is fitted with sample_consensus directly rather than through
+// pcl::SACSegmentation: the same RANSAC, but libpcl_segmentation (and libpcl_features
+// behind it) carried 160 000 of the 230 000 relocations every `bioloc` start paid for.
 #include "bioloc/frontend/cloud_filters.hpp"
 
-#include <pcl/ModelCoefficients.h>
-#include <pcl/PointIndices.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
-#include <pcl/sample_consensus/method_types.h>
-#include <pcl/sample_consensus/model_types.h>
-#include <pcl/segmentation/sac_segmentation.h>
+#include <pcl/sample_consensus/ransac.h>
+#include <pcl/sample_consensus/sac_model_perpendicular_plane.h>
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "bioloc/core/error.hpp"
@@ -25,6 +26,27 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr toPcl(const Cloud3D& cloud) {
   out->width = static_cast<std::uint32_t>(out->size());
   out->height = 1;
   return out;
+}
+
+// RANSAC for the plane nearest perpendicular to +z, then a least-squares refit of its
+// inliers and the points within the threshold of the refit plane, as SACSegmentation with
+// optimized coefficients does. Fixed seeds: the same cloud gives the same plane.
+std::vector<int> groundPlaneInliers(const Cloud3D& low, const GroundRemovalParams& params) {
+  using Model = pcl::SampleConsensusModelPerpendicularPlane<pcl::PointXYZ>;
+  const auto model = std::make_shared<Model>(toPcl(low), /*random=*/false);
+  model->setAxis(Eigen::Vector3f::UnitZ());
+  model->setEpsAngle(params.max_tilt);
+  pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, params.distance_threshold);
+  ransac.setMaxIterations(params.max_iterations);
+  std::vector<int> inliers;
+  if (!ransac.computeModel(0)) return inliers;
+  ransac.getInliers(inliers);
+  Eigen::VectorXf coefficients;
+  ransac.getModelCoefficients(coefficients);
+  Eigen::VectorXf refined;
+  model->optimizeModelCoefficients(inliers, coefficients, refined);
+  model->selectWithinDistance(refined, params.distance_threshold, inliers);
+  return inliers;
 }
 
 void checkGroundParams(const GroundRemovalParams& p) {
@@ -54,24 +76,13 @@ Cloud3D removeGround(const Cloud3D& cloud, const GroundRemovalParams& params,
   Cloud3D low;
   low.reserve(candidates.size());
   for (const std::size_t i : candidates) low.push_back(cloud[i]);
-  pcl::SACSegmentation<pcl::PointXYZ> segmentation;  // fixed seed: same cloud, same plane
-  segmentation.setOptimizeCoefficients(true);
-  segmentation.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
-  segmentation.setMethodType(pcl::SAC_RANSAC);
-  segmentation.setAxis(Eigen::Vector3f::UnitZ());
-  segmentation.setEpsAngle(params.max_tilt);
-  segmentation.setDistanceThreshold(params.distance_threshold);
-  segmentation.setMaxIterations(params.max_iterations);
-  segmentation.setInputCloud(toPcl(low));
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients coefficients;
-  segmentation.segment(inliers, coefficients);
-  if (inliers.indices.size() < params.min_inliers) return cloud;
+  const std::vector<int> inliers = groundPlaneInliers(low, params);
+  if (inliers.size() < params.min_inliers) return cloud;
 
   std::vector<bool> ground(cloud.size(), false);
-  for (const int i : inliers.indices) ground[candidates[static_cast<std::size_t>(i)]] = true;
+  for (const int i : inliers) ground[candidates[static_cast<std::size_t>(i)]] = true;
   Cloud3D kept;
-  kept.reserve(cloud.size() - inliers.indices.size());
+  kept.reserve(cloud.size() - inliers.size());
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     if (!ground[i]) kept.push_back(cloud[i]);
   }

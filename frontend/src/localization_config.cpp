@@ -108,8 +108,8 @@ void forEachMclField(MclParams& p, Visit&& visit) {
   visit("resample_interval", p.resample_interval);
   visit("recovery_alpha_slow", p.recovery_alpha_slow);
   visit("recovery_alpha_fast", p.recovery_alpha_fast);
-  visit("update_min_d", p.update_min_d);
-  visit("update_min_a", p.update_min_a);
+  visit("update_min_d", p.gate.min_distance);
+  visit("update_min_a", p.gate.min_angle);
   visit("seed", p.seed);
 }
 
@@ -287,25 +287,7 @@ class YamlFieldWriter {
 
 }  // namespace
 
-LocalizationConfig localizationPreset(const std::string& name) {
-  LocalizationConfig c;
-  if (name == "default") return c;
-  if (name == "paper") {
-    c.posecell.network = poseCellPreset("paper");
-    c.posecell.observation = PoseCellObservation::OccupancyMax;
-    return c;
-  }
-  c.mcl = mclPreset(name);  // throws ConfigError for unknown names
-  return c;
-}
-
 namespace {
-
-// The pose-cell keys that live outside PoseCellParams: the likelihood field and the gate.
-constexpr ParameterRange kFieldSigma{0.0, 10.0, true};
-constexpr ParameterRange kFieldMaxDistance{0.0, 100.0, true};
-constexpr ParameterRange kUpdateMinD{0.0, 100.0};
-constexpr ParameterRange kUpdateMinA{0.0, 2.0 * std::numbers::pi};
 
 void readSection(const std::string& file, const std::string& section, const YAML::Node& node,
                  LocalizationConfig& config, KeyLines& key_lines) {
@@ -321,20 +303,6 @@ void readSection(const std::string& file, const std::string& section, const YAML
 }
 
 }  // namespace
-
-void validate(const PoseCellSetup& setup) {
-  validate(setup.network);
-  requireInRange("posecell.field_sigma", setup.field.sigma, kFieldSigma, "m");
-  requireInRange("posecell.field_max_distance", setup.field.max_distance, kFieldMaxDistance, "m");
-  requireInRange("posecell.update_min_d", setup.gate.min_distance, kUpdateMinD, "m");
-  requireInRange("posecell.update_min_a", setup.gate.min_angle, kUpdateMinA, "rad");
-  validate(setup.viewcells);
-}
-
-void validate(const LocalizationConfig& config) {
-  validate(config.posecell);
-  validateMclParams(config.mcl);
-}
 
 void applyConfigYaml(const std::filesystem::path& path, LocalizationConfig& config) {
   const std::string file = path.string();

@@ -11,7 +11,7 @@
 #include "bioloc/core/localization_driver.hpp"
 #include "bioloc/core/posecell/pose_cell_localizer.hpp"
 #include "bioloc/frontend/carmen_reader.hpp"
-#include "bioloc/frontend/localizer_factory.hpp"
+#include "bioloc/frontend/view_cell_attachment.hpp"
 
 namespace bioloc {
 namespace {
@@ -69,6 +69,37 @@ void checkOptions(const LocalizationRunOptions& options) {
                                      " laser messages of other types)");
 }
 
+// The method's localizer on the map, with its view cells, at the run's start.
+std::unique_ptr<MapLocalizer> startLocalizer(const OccupancyGrid& map,
+                                             const LocalizationRunOptions& options) {
+  std::unique_ptr<MapLocalizer> localizer = makeLocalizer(options.method, options.config, map);
+  if (options.landmarks) {
+    attachViewCells(*localizer, *options.landmarks, options.config.posecell.viewcells);
+  }
+  if (options.initial_pose) {
+    localizer->initializeGaussian(*options.initial_pose, options.initial_sigma[0],
+                                  options.initial_sigma[1]);
+  } else {
+    localizer->initializeGlobal();
+  }
+  return localizer;
+}
+
+// What the run's counters and the view cells say once the log is done.
+void summarize(const LocalizationDriver& driver, const MapLocalizer& localizer,
+               LocalizationRunResult& result) {
+  result.scans = driver.scans();
+  result.updates = driver.updates();
+  result.update_seconds = driver.updateSeconds();
+  result.reinitializations = localizer.reinitializations();
+  if (const PoseCellLocalizer* posecell = localizer.poseCells()) {
+    if (const ViewCellRelocalizer* v = posecell->viewCells()) {
+      result.view_cells = v->cells().size();
+      result.view_cell_stats = v->stats();
+    }
+  }
+}
+
 }  // namespace
 
 LaserChoice parseLaserChoice(const std::string& name) {
@@ -89,18 +120,11 @@ LocalizationRunResult runLocalization(const OccupancyGrid& map, const std::files
   if (map.count(Occupancy::Free) == 0) {
     throw InputError("map", "has no free cell to localize in");
   }
-  std::unique_ptr<OwnedLocalizer> setup =
-      makeLocalizer(map, options.method, options.config, options.landmarks);
-  if (options.initial_pose) {
-    setup->localizer->initializeGaussian(*options.initial_pose, options.initial_sigma[0],
-                                         options.initial_sigma[1]);
-  } else {
-    setup->localizer->initializeGlobal();
-  }
+  const std::unique_ptr<MapLocalizer> localizer = startLocalizer(map, options);
   LocalizationRunResult result;
   result.setup_seconds = secondsSince(start);
 
-  LocalizationDriver driver(*setup->localizer, setup->gate);
+  LocalizationDriver driver(*localizer, localizer->gate());
   LaserFilter lasers(options.laser);
   RunProgress progress;
   double first_stamp = 0.0;
@@ -121,8 +145,9 @@ LocalizationRunResult runLocalization(const OccupancyGrid& map, const std::files
       // log line it came from.
       throw InputError(log.string(), reader.lineNumber(), e.what());
     }
-    if (setup->posecell != nullptr && driver.updates() != updates_before) {
-      const auto& injected = setup->posecell->lastInjections();
+    const PoseCellLocalizer* posecell = localizer->poseCells();
+    if (posecell != nullptr && driver.updates() != updates_before) {
+      const auto& injected = posecell->lastInjections();
       result.injections.insert(result.injections.end(), injected.begin(), injected.end());
     }
     if (options.progress) {
@@ -137,17 +162,8 @@ LocalizationRunResult runLocalization(const OccupancyGrid& map, const std::files
   if (result.trajectory.empty()) refuseLogWithoutScans(log, lasers);
   result.laser_type = lasers.chosen();
   result.skipped_laser_messages = lasers.skipped();
-  result.scans = driver.scans();
-  result.updates = driver.updates();
-  result.update_seconds = driver.updateSeconds();
+  summarize(driver, *localizer, result);
   result.wall_seconds = secondsSince(start);
-  result.reinitializations = setup->localizer->reinitializations();
-  if (setup->posecell != nullptr) {
-    if (const ViewCellRelocalizer* v = setup->posecell->viewCells()) {
-      result.view_cells = v->cells().size();
-      result.view_cell_stats = v->stats();
-    }
-  }
   if (options.progress) {
     const double span =
         result.trajectory.empty() ? 0.0 : result.trajectory.back().stamp - first_stamp;

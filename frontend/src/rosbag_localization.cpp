@@ -7,7 +7,7 @@
 #include "bioloc/core/error.hpp"
 #include "bioloc/core/localization_driver.hpp"
 #include "bioloc/core/posecell/pose_cell_localizer.hpp"
-#include "bioloc/frontend/localizer_factory.hpp"
+#include "bioloc/frontend/view_cell_attachment.hpp"
 
 namespace bioloc {
 namespace {
@@ -40,20 +40,24 @@ BagLocalizationResult runBagLocalization(const OccupancyGrid& map, const std::fi
   validateBagSource(source);
   BagScanReader reader(bag, source);  // reads the odometry: a bad bag fails before the setup
   if (map.count(Occupancy::Free) == 0) throw InputError("map", "has no free cell to localize in");
-  std::unique_ptr<OwnedLocalizer> setup =
-      makeLocalizer(map, options.method, options.config, options.landmarks);
-  if (options.initial_pose) {
-    setup->localizer->initializeGaussian(*options.initial_pose, options.initial_sigma[0],
-                                         options.initial_sigma[1]);
-  } else {
-    setup->localizer->initializeGlobal();
+  const std::unique_ptr<MapLocalizer> localizer =
+      makeLocalizer(options.method, options.config, map);
+  if (options.landmarks) {
+    attachViewCells(*localizer, *options.landmarks, options.config.posecell.viewcells);
   }
+  if (options.initial_pose) {
+    localizer->initializeGaussian(*options.initial_pose, options.initial_sigma[0],
+                                  options.initial_sigma[1]);
+  } else {
+    localizer->initializeGlobal();
+  }
+  const PoseCellLocalizer* posecell = localizer->poseCells();
   BagLocalizationResult out;
   LocalizationRunResult& result = out.run;
   result.setup_seconds = secondsSince(start);
   result.odometry_messages = reader.odometry().size();
 
-  LocalizationDriver driver(*setup->localizer, setup->gate);
+  LocalizationDriver driver(*localizer, localizer->gate());
   double first_stamp = 0.0;
   double next_report = options.progress_interval;
   while (auto scan = reader.next()) {
@@ -65,8 +69,8 @@ BagLocalizationResult runBagLocalization(const OccupancyGrid& map, const std::fi
       throw InputError(bag.string(),
                        "scan " + std::to_string(reader.stats().scan_messages) + ": " + e.what());
     }
-    if (setup->posecell != nullptr && driver.updates() != updates_before) {
-      const auto& injected = setup->posecell->lastInjections();
+    if (posecell != nullptr && driver.updates() != updates_before) {
+      const auto& injected = posecell->lastInjections();
       result.injections.insert(result.injections.end(), injected.begin(), injected.end());
     }
     if (options.progress && secondsSince(start) >= next_report) {
@@ -86,9 +90,9 @@ BagLocalizationResult runBagLocalization(const OccupancyGrid& map, const std::fi
   result.updates = driver.updates();
   result.update_seconds = driver.updateSeconds();
   result.wall_seconds = secondsSince(start);
-  result.reinitializations = setup->localizer->reinitializations();
-  if (setup->posecell != nullptr) {
-    if (const ViewCellRelocalizer* v = setup->posecell->viewCells()) {
+  result.reinitializations = localizer->reinitializations();
+  if (posecell != nullptr) {
+    if (const ViewCellRelocalizer* v = posecell->viewCells()) {
       result.view_cells = v->cells().size();
       result.view_cell_stats = v->stats();
     }

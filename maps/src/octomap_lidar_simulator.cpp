@@ -3,8 +3,8 @@
 #include <cmath>
 #include <optional>
 
+#include "bioloc/core/detail/parallel_loops.hpp"
 #include "bioloc/core/error.hpp"
-#include "bioloc/core/parallel_loops.hpp"
 #include "octomap_tree_dispatch.hpp"
 
 namespace bioloc {

@@ -8,6 +8,8 @@ updates release the GIL.
 - Localizer(map, method="posecell", ...): a localizer fed one scan at a time.
 - localize_log(map, log_path, ...): a whole run over a CARMEN log, like `bioloc localize`.
 - read_log(path): the laser messages of a CARMEN log.
+- read_tum(path): a TUM trajectory as a structured array (stamp, x, y, yaw).
+- project_cloud(points, z_min, z_max, ...): a 3D LiDAR cloud to the ranges of a planar scan.
 - evaluate(estimate, groundtruth, meta=None): the report of `bioloc evaluate --json`.
 - InputError, ConfigError: the library's errors (both ValueErrors), with the CLI's messages.
 """
@@ -20,7 +22,9 @@ from ._core import (
     Map,
     evaluate,
     localize_log,
+    project_cloud,
     read_log,
+    read_tum,
     relative_motion,
 )
 from ._core import config_yaml, run_localization, version as __version__  # bioloc.study
@@ -39,6 +43,8 @@ __all__ = [
     "TRAJECTORY_DTYPE",
     "evaluate",
     "localize_log",
+    "project_cloud",
     "read_log",
+    "read_tum",
     "relative_motion",
 ]

@@ -33,6 +33,8 @@ void registerLocalizer(py::module_& m);
 void registerLogs(py::module_& m);
 void registerRun(py::module_& m);
 void registerEvaluate(py::module_& m);
+void registerCloud(py::module_& m);
+void registerTum(py::module_& m);
 
 /// The preset, then `config` (None, a dict of sections like the --config YAML, or a path to
 /// such a YAML file), then `seed` (None: keep the configuration's seeds).

@@ -6,8 +6,9 @@
 
 #include "bioloc/core/error.hpp"
 #include "bioloc/core/laser_scan.hpp"
-#include "bioloc/frontend/localizer_factory.hpp"
-#include "bioloc/maps/occupancy_grid.hpp"
+#include "bioloc/core/map_localizer.hpp"
+#include "bioloc/core/occupancy_grid.hpp"
+#include "bioloc/frontend/view_cell_attachment.hpp"
 #include "common.hpp"
 
 namespace bioloc::python {
@@ -30,26 +31,24 @@ class PyLocalizer {
     std::optional<std::filesystem::path> marks;
     if (!landmarks.is_none()) marks = pathOf(landmarks);
     py::gil_scoped_release release;
-    owned_ = makeLocalizer(*map_, m, c, marks);
+    localizer_ = makeLocalizer(m, c, *map_);
+    if (marks) attachViewCells(*localizer_, *marks, c.posecell.viewcells);
   }
 
   void initialize(const std::array<double, 3>& pose, const std::array<double, 2>& sigma) {
     py::gil_scoped_release release;
-    owned_->localizer->initializeGaussian(poseOf(pose), sigma[0], sigma[1]);
-    initialized_ = true;
+    localizer_->initializeGaussian(poseOf(pose), sigma[0], sigma[1]);
   }
 
   void initializeGlobal() {
     py::gil_scoped_release release;
-    owned_->localizer->initializeGlobal();
-    initialized_ = true;
+    localizer_->initializeGlobal();
   }
 
   PoseEstimate update(const std::array<double, 3>& motion,
                       const py::array_t<float, py::array::c_style | py::array::forcecast>& ranges,
                       double angle_min, double angle_increment, double range_max, double range_min,
                       double stamp, const std::array<double, 3>& sensor_offset) {
-    if (!initialized_) throw ConfigError("call initialize() or initialize_global() first");
     if (ranges.ndim() != 1) throw ConfigError("ranges must be a 1-D array");
     LaserScan scan;
     scan.stamp = stamp;
@@ -60,21 +59,17 @@ class PyLocalizer {
     scan.sensor_offset = poseOf(sensor_offset);
     scan.ranges.assign(ranges.data(), ranges.data() + ranges.size());
     py::gil_scoped_release release;
-    owned_->localizer->update(poseOf(motion), scan);
-    return owned_->localizer->estimate();
+    return localizer_->update(poseOf(motion), scan);
   }
 
-  [[nodiscard]] PoseEstimate estimate() const { return owned_->localizer->estimate(); }
-  [[nodiscard]] std::size_t reinitializations() const {
-    return owned_->localizer->reinitializations();
-  }
-  [[nodiscard]] const UpdateGate& gate() const { return owned_->gate; }
+  [[nodiscard]] PoseEstimate estimate() const { return localizer_->estimate(); }
+  [[nodiscard]] std::size_t reinitializations() const { return localizer_->reinitializations(); }
+  [[nodiscard]] const UpdateGate& gate() const { return localizer_->gate(); }
 
  private:
   std::shared_ptr<OccupancyGrid> map_;
   std::unique_ptr<tbb::global_control> control_;
-  std::unique_ptr<OwnedLocalizer> owned_;
-  bool initialized_ = false;
+  std::unique_ptr<MapLocalizer> localizer_;
 };
 
 }  // namespace
@@ -129,7 +124,8 @@ void registerLocalizer(py::module_& m) {
            "One filter step: move by motion (dx, dy, dyaw) in the robot frame of the previous\n"
            "update (see relative_motion), then weigh against the scan (ranges: float32 metres,\n"
            "one per beam from angle_min by angle_increment). Every call updates: no gate is\n"
-           "applied (see gate). Returns the Estimate.")
+           "applied (see gate). Before any initialize call it starts globally, as in C++.\n"
+           "Returns the Estimate.")
       .def("estimate", &PyLocalizer::estimate, "The current Estimate.")
       .def_property_readonly(
           "gate",

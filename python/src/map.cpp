@@ -2,8 +2,8 @@
 #include <cstdint>
 #include <memory>
 
+#include "bioloc/core/occupancy_grid.hpp"
 #include "bioloc/maps/map_loader.hpp"
-#include "bioloc/maps/occupancy_grid.hpp"
 #include "common.hpp"
 
 namespace bioloc::python {

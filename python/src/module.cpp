@@ -16,4 +16,6 @@ PYBIND11_MODULE(_core, m) {
   bp::registerRun(m);
   bp::registerEvaluate(m);
   bp::registerStudyRun(m);
+  bp::registerCloud(m);
+  bp::registerTum(m);
 }

@@ -4,9 +4,9 @@
 #include <memory>
 
 #include "bioloc/core/error.hpp"
+#include "bioloc/core/occupancy_grid.hpp"
 #include "bioloc/frontend/localization_run.hpp"
 #include "bioloc/frontend/tum_io.hpp"
-#include "bioloc/maps/occupancy_grid.hpp"
 #include "common.hpp"
 
 namespace bioloc::python {

@@ -9,7 +9,7 @@
 #include "bioloc/core/error.hpp"
 #include "bioloc/frontend/localization_run.hpp"
 #include "bioloc/frontend/tum_io.hpp"
-#include "bioloc/maps/occupancy_grid.hpp"
+#include "bioloc/core/occupancy_grid.hpp"
 #include "common.hpp"
 
 #ifndef BIOLOC_VERSION

@@ -13,9 +13,10 @@ class DeadReckoning : public Localizer {
  public:
   void initializeGlobal() override {}
   void initializeGaussian(const Pose2D& mean, double, double) override { pose_ = mean; }
-  void update(const Pose2D& motion, const LaserScan&) override {
+  PoseEstimate update(const Pose2D& motion, const LaserScan&) override {
     motions.push_back(motion);
     pose_ = compose(pose_, motion);
+    return estimate();
   }
   [[nodiscard]] PoseEstimate estimate() const override {
     PoseEstimate e;

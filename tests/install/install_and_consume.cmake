@@ -13,7 +13,7 @@ endfunction()
 file(REMOVE_RECURSE ${WORK})
 set(prefix ${WORK}/prefix)
 run_step("cmake --install" ${CMAKE_COMMAND} --install ${BIOLOC_BUILD} --prefix ${prefix})
-foreach(required include/bioloc/core/localizer.hpp lib/cmake/bioloc/bioloc-config.cmake
+foreach(required include/bioloc/bioloc.hpp include/bioloc/core/localizer.hpp lib/cmake/bioloc/bioloc-config.cmake
                  lib/cmake/bioloc/bioloc-config-version.cmake bin/bioloc
                  share/bioloc/scripts/plot_compare.py)
   if(NOT EXISTS ${prefix}/${required})
@@ -35,5 +35,16 @@ if(NOT step_output MATCHES "mean error ([0-9.]+) m")
 endif()
 if(CMAKE_MATCH_1 GREATER 0.05)
   message(FATAL_ERROR "bioloc_embed localized with a mean error of ${CMAKE_MATCH_1} m (> 0.05)")
+endif()
+
+# The 3D-LiDAR loop of docs/LIBRARY.md: clouds through the online projector into updates.
+run_step("running bioloc_embed_3d" ${WORK}/build/bioloc_embed_3d
+         ${BIOLOC_SOURCE}/data/octomap/fr_079.bt 30)
+message(STATUS "${step_output}")
+if(NOT step_output MATCHES "mean error ([0-9.]+) m")
+  message(FATAL_ERROR "bioloc_embed_3d printed no error figure:\n${step_output}")
+endif()
+if(CMAKE_MATCH_1 GREATER 0.1)
+  message(FATAL_ERROR "bioloc_embed_3d tracked with a mean error of ${CMAKE_MATCH_1} m (> 0.1)")
 endif()
 file(REMOVE_RECURSE ${WORK})

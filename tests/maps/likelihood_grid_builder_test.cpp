@@ -1,4 +1,4 @@
-#include "bioloc/maps/likelihood_grid_builder.hpp"
+#include "bioloc/core/likelihood_grid_builder.hpp"
 
 #include <gtest/gtest.h>
 

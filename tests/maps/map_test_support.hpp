@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "bioloc/maps/occupancy_grid.hpp"
+#include "bioloc/core/occupancy_grid.hpp"
 
 namespace bioloc::test {
 

@@ -1,4 +1,4 @@
-#include "bioloc/maps/occupancy_grid.hpp"
+#include "bioloc/core/occupancy_grid.hpp"
 
 #include <gtest/gtest.h>
 

@@ -12,7 +12,7 @@
 #include <numbers>
 #include <vector>
 
-#include "bioloc/maps/occupancy_grid.hpp"
+#include "bioloc/core/occupancy_grid.hpp"
 
 namespace bioloc::test {
 

@@ -18,14 +18,14 @@
 #include "bioloc/core/grid.hpp"
 #include "bioloc/core/laser_scan.hpp"
 #include "bioloc/core/likelihood_grid.hpp"
+#include "bioloc/core/likelihood_grid_builder.hpp"
 #include "bioloc/core/localizer.hpp"
 #include "bioloc/core/mcl/mcl_localizer.hpp"
+#include "bioloc/core/occupancy_grid.hpp"
 #include "bioloc/core/posecell/pose_cell_localizer.hpp"
 #include "bioloc/core/trajectory.hpp"
 #include "bioloc/frontend/carmen_writer.hpp"
 #include "bioloc/frontend/localization_run.hpp"
-#include "bioloc/maps/likelihood_grid_builder.hpp"
-#include "bioloc/maps/occupancy_grid.hpp"
 #include "bioloc/maps/ray_caster.hpp"
 #include "support/scratch_files.hpp"
 
@@ -240,8 +240,8 @@ inline LocalizationRunOptions runOptions(Method method, bool tracking = true) {
   o.config.posecell.network = testPoseCellParams();
   o.config.posecell.field = {0.1, 1.0};
   o.config.mcl = testMclParams();
-  o.config.mcl.update_min_d = 0.0;
-  o.config.mcl.update_min_a = 0.0;
+  o.config.mcl.gate.min_distance = 0.0;
+  o.config.mcl.gate.min_angle = 0.0;
   if (tracking) o.initial_pose = truePath(1).front();
   o.initial_sigma = {0.2, 0.1};
   return o;

@@ -11,7 +11,7 @@
 
 #include <tbb/global_control.h>
 
-#include "bioloc/core/parallel_loops.hpp"
+#include "bioloc/core/detail/parallel_loops.hpp"
 
 namespace {
 

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <string>
 
-#include "angle_wrap.hpp"
 #include "bioloc/core/error.hpp"
 
 namespace bioloc::mcl {

@@ -4,6 +4,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "bioloc/core/error.hpp"
 
@@ -16,9 +17,9 @@ constexpr double kRenormalizeBelow = 1e-150;
 
 }  // namespace
 
-LikelihoodFieldModel::LikelihoodFieldModel(const LikelihoodGrid& field,
+LikelihoodFieldModel::LikelihoodFieldModel(SharedLikelihoodGrid field,
                                            const LikelihoodFieldSettings& settings)
-    : field_(&field), settings_(settings) {}
+    : field_(std::move(field)), settings_(settings) {}
 
 std::size_t LikelihoodFieldModel::setScan(const LaserScan& scan) {
   endpoint_x_.clear();

@@ -7,11 +7,11 @@
 #include <stdexcept>
 #include <utility>
 
+#include "bioloc/core/detail/parallel_loops.hpp"
 #include "bioloc/core/error.hpp"
 #include "bioloc/core/map_limits.hpp"
 #include "bioloc/core/mcl/kld_sampling.hpp"
 #include "bioloc/core/mcl/systematic_resampler.hpp"
-#include "bioloc/core/parallel_loops.hpp"
 
 namespace bioloc {
 
@@ -57,7 +57,9 @@ const MclParams& validated(const MclParams& params) {
   return params;
 }
 
-const LikelihoodGrid& checkedField(const LikelihoodGrid& field) {
+const SharedLikelihoodGrid& checkedField(const SharedLikelihoodGrid& shared) {
+  if (!shared) throw ConfigError("MCL needs a likelihood field (got none)");
+  const LikelihoodGrid& field = *shared;
   const GridGeometry& g = field.geometry();
   checkMapGeometry(g, "MCL");
   if (g.width <= 0 || g.height <= 0 || !(g.resolution > 0.0) ||
@@ -70,12 +72,12 @@ const LikelihoodGrid& checkedField(const LikelihoodGrid& field) {
       !in_unit_interval(field.outside_value)) {
     throw ConfigError("MCL likelihood field holds a value outside [0, 1]");
   }
-  return field;
+  return shared;
 }
 
 }  // namespace
 
-MclLocalizer::MclLocalizer(const LikelihoodGrid& field, const Grid2D<std::uint8_t>& free_mask,
+MclLocalizer::MclLocalizer(SharedLikelihoodGrid field, const Grid2D<std::uint8_t>& free_mask,
                            const MclParams& params)
     : params_(validated(params)),
       noise_{params.alpha1, params.alpha2, params.alpha3, params.alpha4},
@@ -83,7 +85,7 @@ MclLocalizer::MclLocalizer(const LikelihoodGrid& field, const Grid2D<std::uint8_
       sensor_(checkedField(field),
               {params.z_hit, params.z_rand, params.max_beams, params.sensor_model}),
       free_space_(free_mask),
-      map_geometry_(field.geometry()),
+      map_geometry_(field->geometry()),
       clusterer_(params.max_particles) {
   const std::size_t n = params_.max_particles;
   poses_.reserve(n);
@@ -104,11 +106,7 @@ void MclLocalizer::initializeGlobal() {
     const mcl::IndexDraws d = draws.at(i);
     poses_[i] = free_space_.sample(d.uniform(0), d.uniform(1), d.uniform(2), d.uniform(3));
   });
-  resetToUniformWeights();
-  resetRecoveryAverages();
-  last_recovery_probability_ = 0.0;
-  weighings_since_resample_ = 0;
-  estimate_stale_ = true;
+  startNewBelief();
 }
 
 void MclLocalizer::initializeGaussian(const Pose2D& mean, double sigma_xy, double sigma_theta) {
@@ -121,11 +119,7 @@ void MclLocalizer::initializeGaussian(const Pose2D& mean, double sigma_xy, doubl
     poses_[i] = {mean.x + sigma_xy * nx, mean.y + sigma_xy * ny,
                  normalizeAngle(mean.theta + sigma_theta * d.normal(1))};
   });
-  resetToUniformWeights();
-  resetRecoveryAverages();
-  last_recovery_probability_ = 0.0;
-  weighings_since_resample_ = 0;
-  estimate_stale_ = true;
+  startNewBelief();
   // Nothing to track when the whole Gaussian lies off the map: start globally instead.
   if (!anyParticleOnTheMap()) initializeGlobal();
 }
@@ -141,10 +135,17 @@ bool MclLocalizer::anyParticleOnTheMap() const {
   return std::any_of(poses_.begin(), poses_.end(), [&](const Pose2D& p) { return onTheMap(p); });
 }
 
-void MclLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
-  if (!initialized()) {
-    throw std::logic_error("MclLocalizer::update before initialisation");
-  }
+void MclLocalizer::startNewBelief() {
+  resetToUniformWeights();
+  resetRecoveryAverages();
+  last_recovery_probability_ = 0.0;
+  weighings_since_resample_ = 0;
+  estimate_stale_ = true;
+}
+
+PoseEstimate MclLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
+  // The same rule as the pose cells: no prior means a global start, not an error.
+  if (!initialized()) initializeGlobal();
   predict(motion);
   ++updates_;
   // Off the map every particle scores the same outside value: the weights carry no
@@ -157,6 +158,7 @@ void MclLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
   if (weigh(scan) && ++weighings_since_resample_ >= params_.resample_interval) {
     resample();
   }
+  return estimate();
 }
 
 void MclLocalizer::predict(const Pose2D& motion) {

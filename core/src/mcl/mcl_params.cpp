@@ -82,8 +82,8 @@ void validateMclParams(const MclParams& p) {
   check("resample_interval", static_cast<double>(p.resample_interval), kResampleInterval);
   check("recovery_alpha_slow", p.recovery_alpha_slow, kRecoveryAlpha);
   check("recovery_alpha_fast", p.recovery_alpha_fast, kRecoveryAlpha);
-  check("update_min_d", p.update_min_d, kUpdateMinD, "m");
-  check("update_min_a", p.update_min_a, kUpdateMinA, "rad");
+  check("update_min_d", p.gate.min_distance, kUpdateMinD, "m");
+  check("update_min_a", p.gate.min_angle, kUpdateMinA, "rad");
 }
 
 }  // namespace bioloc

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "angle_wrap.hpp"
-
 namespace bioloc::mcl {
 
 namespace {

@@ -2,10 +2,19 @@
 
 #include <cmath>
 
-#include "angle_wrap.hpp"
+#include "bioloc/core/detail/weighted_pose_moments.hpp"
 #include "bioloc/core/mcl/kld_sampling.hpp"
 
 namespace bioloc::mcl {
+namespace {
+
+double sumOf(std::span<const double> weights) {
+  double total = 0.0;  // serial, in index order: deterministic
+  for (const double w : weights) total += w;
+  return total;
+}
+
+}  // namespace
 
 ParticleClusterer::ParticleClusterer(std::size_t capacity) {
   bin_index_.reserve(capacity);
@@ -36,12 +45,33 @@ PoseEstimate ParticleClusterer::heaviestCluster(std::span<const Pose2D> poses,
   if (n == 0) {
     return result;
   }
+  binParticles(poses);
+  joinNeighbouringBins();
+  // Non-positive total weight cannot rank clusters; fall back to equal weights.
+  double total = sumOf(weights);
+  const bool uniform = !(total > 0.0);
+  if (uniform) total = static_cast<double>(n);
+  const std::uint32_t best = heaviestRoot(weights, uniform);
+  const auto weightOf = [&](std::size_t i) { return uniform ? 1.0 : weights[i]; };
+  detail::WeightedPoseMoments moments;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (parent_[particle_bin_[i]] == best) moments.add(poses[i], weightOf(i));
+  }
+  result.pose = moments.mean();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (parent_[particle_bin_[i]] == best) moments.addDeviation(poses[i], weightOf(i));
+  }
+  result.covariance = moments.covariance();
+  result.confidence = root_weight_[best] / total;
+  return result;
+}
 
+void ParticleClusterer::binParticles(std::span<const Pose2D> poses) {
   bin_index_.clear();
   bin_keys_.clear();
   parent_.clear();
-  particle_bin_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  particle_bin_.resize(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
     const std::uint64_t key = kldBinKey(poses[i]);
     const auto next = static_cast<std::uint32_t>(bin_keys_.size());
     const auto [it, inserted] = bin_index_.try_emplace(key, next);
@@ -51,9 +81,11 @@ PoseEstimate ParticleClusterer::heaviestCluster(std::span<const Pose2D> poses,
     }
     particle_bin_[i] = it->second;
   }
+}
 
-  // Connected components over the 26-neighbourhood; the root is always the smaller index,
-  // so labels depend only on particle order (deterministic).
+// Connected components over the 26-neighbourhood; the root is always the smaller index,
+// so labels depend only on particle order (deterministic).
+void ParticleClusterer::joinNeighbouringBins() {
   const std::size_t bins = bin_keys_.size();
   for (std::size_t b = 0; b < bins; ++b) {
     const KldBin bin = unpackKldBin(bin_keys_[b]);
@@ -84,24 +116,18 @@ PoseEstimate ParticleClusterer::heaviestCluster(std::span<const Pose2D> poses,
   for (std::size_t b = 0; b < bins; ++b) {
     parent_[b] = findRoot(static_cast<std::uint32_t>(b));
   }
+}
 
-  // Non-positive total weight cannot rank clusters; fall back to equal weights.
-  double total = 0.0;
+// Each cluster's weight (each particle counting 1 when `uniform`), and the heaviest: the
+// first met on ties.
+std::uint32_t ParticleClusterer::heaviestRoot(std::span<const double> weights, bool uniform) {
+  const std::size_t n = particle_bin_.size();
+  root_weight_.assign(bin_keys_.size(), 0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    total += weights[i];
-  }
-  const bool uniform = !(total > 0.0);
-  const auto weightOf = [&](std::size_t i) { return uniform ? 1.0 : weights[i]; };
-  if (uniform) {
-    total = static_cast<double>(n);
-  }
-
-  root_weight_.assign(bins, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    root_weight_[parent_[particle_bin_[i]]] += weightOf(i);
+    root_weight_[parent_[particle_bin_[i]]] += uniform ? 1.0 : weights[i];
   }
   std::uint32_t best = 0;
-  for (std::size_t b = 0; b < bins; ++b) {
+  for (std::size_t b = 0; b < bin_keys_.size(); ++b) {
     if (parent_[b] != b) {
       continue;
     }
@@ -110,36 +136,7 @@ PoseEstimate ParticleClusterer::heaviestCluster(std::span<const Pose2D> poses,
       best = static_cast<std::uint32_t>(b);
     }
   }
-
-  const double w_cluster = root_weight_[best];
-  double sx = 0.0;
-  double sy = 0.0;
-  double sc = 0.0;
-  double ss = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (parent_[particle_bin_[i]] != best) {
-      continue;
-    }
-    const double w = weightOf(i);
-    sx += w * poses[i].x;
-    sy += w * poses[i].y;
-    sc += w * std::cos(poses[i].theta);
-    ss += w * std::sin(poses[i].theta);
-  }
-  result.pose = {sx / w_cluster, sy / w_cluster, std::atan2(ss, sc)};
-
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (parent_[particle_bin_[i]] != best) {
-      continue;
-    }
-    const Eigen::Vector3d d(poses[i].x - result.pose.x, poses[i].y - result.pose.y,
-                            wrapAngle(poses[i].theta - result.pose.theta));
-    cov += weightOf(i) * d * d.transpose();
-  }
-  result.covariance = cov / w_cluster;
-  result.confidence = w_cluster / total;
-  return result;
+  return best;
 }
 
 }  // namespace bioloc::mcl

@@ -3,7 +3,7 @@
 #include <bit>
 #include <cstdint>
 
-#include "bioloc/core/posecell/parallel_bricks.hpp"
+#include "bioloc/core/posecell/detail/parallel_bricks.hpp"
 
 namespace bioloc::posecell {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "bioloc/core/posecell/activity_ops.hpp"
+#include "bioloc/core/posecell/detail/activity_ops.hpp"
 
 namespace bioloc::posecell {
 

@@ -1,9 +1,9 @@
-#include "bioloc/core/posecell/activity_ops.hpp"
+#include "bioloc/core/posecell/detail/activity_ops.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "bioloc/core/posecell/parallel_bricks.hpp"
+#include "bioloc/core/posecell/detail/parallel_bricks.hpp"
 
 namespace bioloc::posecell {
 namespace {

@@ -1,4 +1,4 @@
-#include "bioloc/core/posecell/axis_pass.hpp"
+#include "bioloc/core/posecell/detail/axis_pass.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -12,7 +12,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include "bioloc/core/posecell/parallel_bricks.hpp"
+#include "bioloc/core/posecell/detail/parallel_bricks.hpp"
 
 namespace bioloc::posecell {
 namespace {

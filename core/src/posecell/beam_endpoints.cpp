@@ -1,4 +1,4 @@
-#include "bioloc/core/posecell/beam_endpoints.hpp"
+#include "bioloc/core/posecell/detail/beam_endpoints.hpp"
 
 #include <cmath>
 

@@ -1,9 +1,9 @@
-#include "bioloc/core/posecell/brick_field.hpp"
+#include "bioloc/core/posecell/detail/brick_field.hpp"
 
 #include <algorithm>
 #include <numeric>
 
-#include "bioloc/core/posecell/parallel_bricks.hpp"
+#include "bioloc/core/posecell/detail/parallel_bricks.hpp"
 
 namespace bioloc::posecell {
 

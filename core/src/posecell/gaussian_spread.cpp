@@ -1,4 +1,4 @@
-#include "bioloc/core/posecell/gaussian_spread.hpp"
+#include "bioloc/core/posecell/detail/gaussian_spread.hpp"
 
 #include <cmath>
 #include <utility>

@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
-#include "bioloc/core/posecell/parallel_bricks.hpp"
+#include "bioloc/core/posecell/detail/parallel_bricks.hpp"
 
 namespace bioloc::posecell {
 namespace {
@@ -61,9 +62,9 @@ void selectBeams(const LaserScan& scan, std::size_t max_beams, std::vector<std::
   out.resize(max_beams);
 }
 
-ObservationModel::ObservationModel(const LikelihoodGrid& grid, const PoseCellGeometry& cells)
-    : grid_(grid), cells_(cells) {
-  const GridGeometry& g = grid_.geometry();
+ObservationModel::ObservationModel(SharedLikelihoodGrid grid, const PoseCellGeometry& cells)
+    : grid_(std::move(grid)), cells_(cells) {
+  const GridGeometry& g = grid_->geometry();
   const double r = cells.cell_size_xy / g.resolution;
   const bool whole = std::abs(r - std::round(r)) < 1e-9 && std::round(r) >= 1.0;
   const bool aligned = std::abs(cells.origin_x - g.origin_x) < 1e-9 * g.resolution &&
@@ -79,7 +80,7 @@ ObservationModel::ObservationModel(const LikelihoodGrid& grid, const PoseCellGeo
 
 void ObservationModel::ensurePadding(double reach_m) {
   if (ratio_ == 0) return;
-  const GridGeometry& g = grid_.geometry();
+  const GridGeometry& g = grid_->geometry();
   // Endpoints reach reach_m from a cell centre; whole-row scoring reads up to 8 cells past
   // the network's edge, which itself may overhang the grid by one cell.
   const int needed = static_cast<int>(std::ceil(reach_m / g.resolution)) + 9 * ratio_ + 2;
@@ -99,9 +100,9 @@ void ObservationModel::ensurePadding(double reach_m) {
   residue_plane_ = static_cast<std::ptrdiff_t>(padded_width_) * height;
   // Column x of the padded grid goes to residue plane x % r, column x / r: the cells of a
   // network row (x = ix * r + const) then read consecutive floats.
-  padded_.assign(static_cast<std::size_t>(cells), grid_.outside_value);
+  padded_.assign(static_cast<std::size_t>(cells), grid_->outside_value);
   for (int iy = 0; iy < g.height; ++iy) {
-    const float* src = grid_.values.cells.data() + static_cast<std::ptrdiff_t>(iy) * g.width;
+    const float* src = grid_->values.cells.data() + static_cast<std::ptrdiff_t>(iy) * g.width;
     const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(iy + pad_) * padded_width_;
     for (int ix = 0; ix < g.width; ++ix) {
       const int x = ix + pad_;
@@ -134,7 +135,7 @@ void ObservationModel::buildOffsets(const BrickField& field) {
       layer_needed_[static_cast<std::size_t>(t0 + lt)] = 1;
     }
   }
-  const double res = grid_.geometry().resolution;
+  const double res = grid_->geometry().resolution;
   if (ratio_ > 0) {
     offsets_.resize(nt * nb);
   } else {
@@ -182,7 +183,7 @@ float ObservationModel::cellSum(int ix, int iy, int itheta) const {
     for (; k < nb; ++k) s[k % kPartials] += base[off[k]];
     return (s[0] + s[1]) + (s[2] + s[3]);
   }
-  const GridGeometry& g = grid_.geometry();
+  const GridGeometry& g = grid_->geometry();
   const double gx = (cells_.centerX(ix) - g.origin_x) / g.resolution;
   const double gy = (cells_.centerY(iy) - g.origin_y) / g.resolution;
   const double* dx = grid_dx_.data() + static_cast<std::size_t>(itheta) * nb;
@@ -190,7 +191,7 @@ float ObservationModel::cellSum(int ix, int iy, int itheta) const {
   for (std::size_t k = 0; k < nb; ++k) {
     const CellIndex c{static_cast<int>(std::floor(gx + dx[k])),
                       static_cast<int>(std::floor(gy + dy[k]))};
-    s[k % kPartials] += g.contains(c) ? grid_.values.cells[g.offset(c)] : grid_.outside_value;
+    s[k % kPartials] += g.contains(c) ? grid_->values.cells[g.offset(c)] : grid_->outside_value;
   }
   return (s[0] + s[1]) + (s[2] + s[3]);
 }

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
+
+#include "bioloc/core/detail/weighted_pose_moments.hpp"
 
 namespace bioloc::posecell {
 namespace {
@@ -32,6 +33,25 @@ constexpr std::array<Offset, 13> forwardNeighbours() {
 
 constexpr std::array<Offset, 13> kForward = forwardNeighbours();
 
+// Brick coordinates cost integer divisions; cells come brick by brick, so each brick is
+// looked up once.
+class BrickCoordCache {
+ public:
+  explicit BrickCoordCache(const BrickField& field) : field_(field) {}
+  BrickCoord operator()(std::size_t brick) {
+    if (brick != brick_) {
+      brick_ = brick;
+      coord_ = field_.brickCoord(field_.id(brick));
+    }
+    return coord_;
+  }
+
+ private:
+  const BrickField& field_;
+  std::size_t brick_ = static_cast<std::size_t>(-1);
+  BrickCoord coord_;
+};
+
 }  // namespace
 
 std::int32_t PacketEstimator::find(std::int32_t i) {
@@ -48,8 +68,16 @@ std::int32_t PacketEstimator::find(std::int32_t i) {
 PacketEstimate PacketEstimator::estimate(const BrickField& field, float threshold_fraction) {
   PacketEstimate out;
   if (field.empty()) return out;
-  const PoseCellGeometry& g = field.geometry();
-  const float threshold = threshold_fraction * field.maxValue();
+  markMembers(field, threshold_fraction * field.maxValue());
+  if (members_.empty()) return out;
+  joinNeighbours(field);
+  const std::int32_t best = labelComponents(field);
+  cacheHeadings(field.geometry());
+  summarize(field, best, out);
+  return out;
+}
+
+void PacketEstimator::markMembers(const BrickField& field, float threshold) {
   const std::size_t n = field.size();
   parent_.resize(n * kBrickCells);
   component_.resize(n * kBrickCells);
@@ -63,22 +91,12 @@ PacketEstimate PacketEstimator::estimate(const BrickField& field, float threshol
       if (in) members_.push_back(index);
     }
   }
+}
 
-  if (members_.empty()) return out;
-
-  // Brick coordinates cost integer divisions: members come brick by brick, so look each
-  // brick up once.
-  std::size_t cached_brick = static_cast<std::size_t>(-1);
-  BrickCoord cached;
-  auto coordOf = [&](std::size_t brick) {
-    if (brick != cached_brick) {
-      cached_brick = brick;
-      cached = field.brickCoord(field.id(brick));
-    }
-    return cached;
-  };
-
-  // Union every member with its forward neighbours; the root is the lowest cell index.
+// Unions every member with its forward neighbours; the root is the lowest cell index.
+void PacketEstimator::joinNeighbours(const BrickField& field) {
+  const PoseCellGeometry& g = field.geometry();
+  BrickCoordCache coordOf(field);
   for (const std::int32_t m : members_) {
     const auto brick = static_cast<std::size_t>(m) / kBrickCells;
     const int local = m % kBrickCells;
@@ -113,9 +131,11 @@ PacketEstimate PacketEstimator::estimate(const BrickField& field, float threshol
       }
     }
   }
+}
 
-  // Flatten: the root is the lowest index, so in ascending order parent[parent[m]] is
-  // already final. Then number the components in order of their root and weigh them.
+// Flattens the sets: the root is the lowest index, so in ascending order parent[parent[m]]
+// is already final. Components are numbered in order of their root and weighed.
+std::int32_t PacketEstimator::labelComponents(const BrickField& field) {
   mass_.clear();
   for (const std::int32_t m : members_) {
     const auto um = static_cast<std::size_t>(m);
@@ -128,20 +148,25 @@ PacketEstimate PacketEstimator::estimate(const BrickField& field, float threshol
     mass_[static_cast<std::size_t>(component_[um])] +=
         field.data(um / kBrickCells)[m % kBrickCells];
   }
-  const auto best =
-      static_cast<std::int32_t>(std::max_element(mass_.begin(), mass_.end()) - mass_.begin());
+  return static_cast<std::int32_t>(std::max_element(mass_.begin(), mass_.end()) - mass_.begin());
+}
 
-  // Weighted centroid (circular mean in theta), then the covariance about it.
-  if (cos_.size() != static_cast<std::size_t>(g.ntheta)) {
-    cos_.resize(static_cast<std::size_t>(g.ntheta));
-    sin_.resize(static_cast<std::size_t>(g.ntheta));
-    heading_.resize(static_cast<std::size_t>(g.ntheta));
-    for (int t = 0; t < g.ntheta; ++t) {
-      heading_[static_cast<std::size_t>(t)] = g.centerTheta(t);
-      cos_[static_cast<std::size_t>(t)] = std::cos(heading_[static_cast<std::size_t>(t)]);
-      sin_[static_cast<std::size_t>(t)] = std::sin(heading_[static_cast<std::size_t>(t)]);
-    }
+void PacketEstimator::cacheHeadings(const PoseCellGeometry& g) {
+  if (cos_.size() == static_cast<std::size_t>(g.ntheta)) return;
+  cos_.resize(static_cast<std::size_t>(g.ntheta));
+  sin_.resize(static_cast<std::size_t>(g.ntheta));
+  heading_.resize(static_cast<std::size_t>(g.ntheta));
+  for (int t = 0; t < g.ntheta; ++t) {
+    heading_[static_cast<std::size_t>(t)] = g.centerTheta(t);
+    cos_[static_cast<std::size_t>(t)] = std::cos(heading_[static_cast<std::size_t>(t)]);
+    sin_[static_cast<std::size_t>(t)] = std::sin(heading_[static_cast<std::size_t>(t)]);
   }
+}
+
+// The packet's weighted centroid (circular mean in theta) and covariance about it.
+void PacketEstimator::summarize(const BrickField& field, std::int32_t best, PacketEstimate& out) {
+  const PoseCellGeometry& g = field.geometry();
+  BrickCoordCache coordOf(field);
   struct Cell {
     double x, y, w;
     std::size_t t;
@@ -155,38 +180,29 @@ PacketEstimate PacketEstimator::estimate(const BrickField& field, float threshol
                 static_cast<double>(field.data(brick)[local]),
                 static_cast<std::size_t>(b.btheta * kE + (local >> (2 * kBrickShift)))};
   };
-  double sw = 0.0, sx = 0.0, sy = 0.0, sc = 0.0, ss = 0.0;
+  detail::WeightedPoseMoments moments;
   for (const std::int32_t m : members_) {
     if (component_[static_cast<std::size_t>(m)] != best) continue;
     const Cell c = cellOf(m);
-    sw += c.w;
-    sx += c.w * c.x;
-    sy += c.w * c.y;
-    sc += c.w * cos_[c.t];
-    ss += c.w * sin_[c.t];
+    moments.add(c.x, c.y, cos_[c.t], sin_[c.t], c.w);
     ++out.packet_cells;
   }
-  out.pose = {sx / sw, sy / sw, std::atan2(ss, sc)};
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  out.pose = moments.mean();
   for (const std::int32_t m : members_) {
     if (component_[static_cast<std::size_t>(m)] != best) continue;
     const Cell c = cellOf(m);
-    double dt = heading_[c.t] - out.pose.theta;
-    if (dt > std::numbers::pi) dt -= 2.0 * std::numbers::pi;
-    if (dt < -std::numbers::pi) dt += 2.0 * std::numbers::pi;
-    const Eigen::Vector3d d(c.x - out.pose.x, c.y - out.pose.y, dt);
-    cov += c.w * d * d.transpose();
+    moments.addDeviation({c.x, c.y, heading_[c.t]}, c.w);
   }
-  cov /= sw;
+  Eigen::Matrix3d cov = moments.covariance();
+  // One cell's own spread (k² / 12), so that a single-cell packet is not certain.
   cov(0, 0) += g.cell_size_xy * g.cell_size_xy / 12.0;
   cov(1, 1) += g.cell_size_xy * g.cell_size_xy / 12.0;
   cov(2, 2) += g.cell_size_theta * g.cell_size_theta / 12.0;
   out.covariance = cov;
   const double total = field.sum();
-  out.confidence = total > 0.0 ? std::min(1.0, sw / total) : 0.0;
+  out.confidence = total > 0.0 ? std::min(1.0, moments.totalWeight() / total) : 0.0;
   out.packets = mass_.size();
   out.valid = true;
-  return out;
 }
 
 }  // namespace bioloc::posecell

@@ -9,11 +9,11 @@
 
 namespace bioloc {
 
-PoseCellLocalizer::PoseCellLocalizer(const LikelihoodGrid& observation_grid,
-                                     const LikelihoodGrid& refinement_field,
+PoseCellLocalizer::PoseCellLocalizer(SharedLikelihoodGrid observation_grid,
+                                     SharedLikelihoodGrid refinement_field,
                                      const Grid2D<std::uint8_t>& free_mask,
                                      const PoseCellParams& params)
-    : network_(observation_grid, params), refiner_(refinement_field) {
+    : network_(std::move(observation_grid), params), refiner_(std::move(refinement_field)) {
   free_cells_ = posecell::freeCells(network_.geometry(), free_mask);
   free_count_ = static_cast<std::size_t>(std::count(free_cells_.begin(), free_cells_.end(), 1));
   if (free_count_ == 0) {
@@ -56,7 +56,10 @@ void PoseCellLocalizer::reinitialize(const char* reason) {
 
 void PoseCellLocalizer::refreshEstimate() {
   const posecell::PacketEstimate& packet = network_.estimatePacket();
-  if (!packet.valid) return;  // keep the last estimate
+  if (packet.valid) adoptPacket(packet);  // else keep the last estimate
+}
+
+void PoseCellLocalizer::adoptPacket(const posecell::PacketEstimate& packet) {
   raw_.pose = packet.pose;
   raw_.covariance = packet.covariance;
   raw_.confidence = packet.confidence;
@@ -65,7 +68,7 @@ void PoseCellLocalizer::refreshEstimate() {
   refinement_.pose = raw_.pose;
 }
 
-void PoseCellLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
+PoseEstimate PoseCellLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
   if (!initialized_) initializeGlobal();
   ++updates_;
   const posecell::ObservationOutcome outcome = network_.step(motion, &scan);
@@ -76,15 +79,9 @@ void PoseCellLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
                                        : "all activity decayed");
     refreshEstimate();
     consultViewCells(scan);
-    return;
+    return output_;
   }
-  const posecell::PacketEstimate& packet = network_.lastPacket();
-  raw_.pose = packet.pose;
-  raw_.covariance = packet.covariance;
-  raw_.confidence = packet.confidence;
-  output_ = raw_;
-  refinement_ = posecell::RefinementResult{};
-  refinement_.pose = raw_.pose;
+  adoptPacket(network_.lastPacket());
   const PoseCellParams& p = network_.params();
   if (p.refinement) {
     const auto start = std::chrono::steady_clock::now();
@@ -97,6 +94,7 @@ void PoseCellLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
     timings_.total_ms += timings_.refinement_ms;
   }
   consultViewCells(scan);
+  return output_;
 }
 
 void PoseCellLocalizer::consultViewCells(const LaserScan& scan) {

@@ -1,9 +1,10 @@
 #include "bioloc/core/posecell/pose_cell_network.hpp"
 
 #include <chrono>
+#include <utility>
 
 #include "bioloc/core/posecell/activity_init.hpp"
-#include "bioloc/core/posecell/activity_ops.hpp"
+#include "bioloc/core/posecell/detail/activity_ops.hpp"
 
 #include "activity_cap.hpp"
 #include "step_input_check.hpp"
@@ -22,16 +23,16 @@ double millisecondsSince(Clock::time_point& start) {
 
 }  // namespace
 
-PoseCellNetwork::PoseCellNetwork(const LikelihoodGrid& observation_grid,
+PoseCellNetwork::PoseCellNetwork(SharedLikelihoodGrid observation_grid,
                                  const PoseCellParams& params)
     : params_(params) {
   validate(params_);
-  geometry_ = posecell::PoseCellGeometry::covering(observation_grid.geometry(),
+  geometry_ = posecell::PoseCellGeometry::covering(observation_grid->geometry(),
                                                    params_.cell_size_xy, params_.cell_size_theta);
   field_.reset(geometry_);
   work_a_.reset(geometry_);
   work_b_.reset(geometry_);
-  observation_ = posecell::ObservationModel(observation_grid, geometry_);
+  observation_ = posecell::ObservationModel(std::move(observation_grid), geometry_);
   excitation_ =
       posecell::GaussianSpread(geometry_, params_.excitation_sigma_xy,
                                params_.excitation_sigma_theta, params_.excitation_coefficient,

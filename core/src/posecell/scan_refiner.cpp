@@ -9,13 +9,13 @@
 namespace bioloc::posecell {
 
 float ScanRefiner::cellValue(int ix, int iy) const {
-  const GridGeometry& g = field_.geometry();
+  const GridGeometry& g = field_->geometry();
   const CellIndex c{ix, iy};
-  return g.contains(c) ? field_.values.cells[g.offset(c)] : field_.outside_value;
+  return g.contains(c) ? field_->values.cells[g.offset(c)] : field_->outside_value;
 }
 
 double ScanRefiner::sample(double x, double y, double& gx, double& gy) const {
-  const GridGeometry& g = field_.geometry();
+  const GridGeometry& g = field_->geometry();
   // Values sit at cell centres: continuous index u has centres at integers.
   const double u = (x - g.origin_x) / g.resolution - 0.5;
   const double v = (y - g.origin_y) / g.resolution - 0.5;
@@ -23,7 +23,7 @@ double ScanRefiner::sample(double x, double y, double& gx, double& gy) const {
     // Far off the map (an absurd range): outside, flat; also keeps the int casts defined.
     gx = 0.0;
     gy = 0.0;
-    return field_.outside_value;
+    return field_->outside_value;
   }
   const double fu = std::floor(u);
   const double fv = std::floor(v);
@@ -34,7 +34,7 @@ double ScanRefiner::sample(double x, double y, double& gx, double& gy) const {
   double v00, v10, v01, v11;
   if (i >= 0 && j >= 0 && i + 1 < g.width && j + 1 < g.height) {
     // All four inside (nearly every endpoint): two rows, no per-read bounds checks.
-    const float* row = field_.values.cells.data() + static_cast<std::ptrdiff_t>(j) * g.width + i;
+    const float* row = field_->values.cells.data() + static_cast<std::ptrdiff_t>(j) * g.width + i;
     v00 = row[0];
     v10 = row[1];
     v01 = row[g.width];

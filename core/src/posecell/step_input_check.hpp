@@ -5,7 +5,7 @@
 
 #include "bioloc/core/laser_scan.hpp"
 #include "bioloc/core/pose2d.hpp"
-#include "bioloc/core/posecell/brick_field.hpp"
+#include "bioloc/core/posecell/detail/brick_field.hpp"
 
 namespace bioloc::posecell {
 

@@ -180,6 +180,108 @@ std::size_t uniformIndex(const mcl::IndexDraws& draws, std::uint64_t draw, std::
   return std::min(n - 1, static_cast<std::size_t>(draws.uniform(draw) * static_cast<double>(n)));
 }
 
+// The weakest acceptable match, in inliers: at least min_inliers and min_inlier_ratio of
+// the smaller landmark's corners. The 1e-9 keeps e.g. 0.5 · 30 from rounding up to 16.
+std::size_t requiredInliers(const ViewCellParams& p, std::size_t smaller) {
+  return std::max(p.min_inliers, static_cast<std::size_t>(std::ceil(
+                                     p.min_inlier_ratio * static_cast<double>(smaller) - 1e-9)));
+}
+
+struct Hypothesis {
+  Rigid<float> transform;
+  std::size_t inliers = 0;  // 0: none found
+};
+
+// RANSAC over corner pairs of equal length: each draw aligns a query pair with every stored
+// pair of that length (both ways), screens it with one check corner, and counts inliers.
+// The draw count shrinks as better hypotheses raise the inlier share.
+Hypothesis bestHypothesis(const PreparedLandmark& query, const PreparedLandmark& stored,
+                          const ViewCellParams& p, std::size_t required, std::uint64_t stream) {
+  const std::size_t nq = query.size();
+  const auto radius_squared = static_cast<float>(p.inlier_distance * p.inlier_distance);
+  const auto tolerance = static_cast<float>(p.pair_distance_tolerance);
+  const mcl::IndexDraws draws(mcl::splitMix64(p.seed) ^ mcl::splitMix64(~stream));
+  const std::vector<CornerPair>& stored_pairs = stored.pairs();
+  const std::vector<CornerPair>& query_pairs = query.pairs();
+
+  std::size_t limit = drawsNeeded(static_cast<double>(required) / static_cast<double>(nq),
+                                  p.ransac_confidence, p.ransac_iterations);
+  Hypothesis best;
+  for (std::size_t draw = 0; draw < limit; ++draw) {
+    const CornerPair& qp = query_pairs[uniformIndex(draws, 2 * draw, query_pairs.size())];
+    // The check corner: uniform over the query corners other than the pair's two.
+    std::size_t check = uniformIndex(draws, 2 * draw + 1, nq - 2);
+    check += check >= std::min(qp.first, qp.second) ? 1 : 0;
+    check += check >= std::max(qp.first, qp.second) ? 1 : 0;
+    const float qax = query.x()[qp.first];
+    const float qay = query.y()[qp.first];
+    const float qbx = query.x()[qp.second];
+    const float qby = query.y()[qp.second];
+    const float qcx = query.x()[check];
+    const float qcy = query.y()[check];
+    auto it = std::lower_bound(
+        stored_pairs.begin(), stored_pairs.end(), qp.distance - tolerance,
+        [](const CornerPair& pair, float distance) { return pair.distance < distance; });
+    for (; it != stored_pairs.end() && it->distance <= qp.distance + tolerance; ++it) {
+      for (int orientation = 0; orientation < 2; ++orientation) {
+        const std::uint16_t sa = orientation == 0 ? it->first : it->second;
+        const std::uint16_t sb = orientation == 0 ? it->second : it->first;
+        const Rigid<float> t = fromSegments(qax, qay, qbx, qby, stored.x()[sa], stored.y()[sa],
+                                            stored.x()[sb], stored.y()[sb]);
+        if (countWithin(t.applyX(qcx, qcy), t.applyY(qcx, qcy), stored, radius_squared) == 0) {
+          continue;
+        }
+        // Ties keep the earlier hypothesis; the refinement settles the fit.
+        const std::size_t target = std::max(required, best.inliers + 1);
+        const std::size_t hits = countInliers(t, query, stored, radius_squared, target);
+        if (hits < target) {
+          continue;
+        }
+        best = {t, hits};
+        limit = std::min(limit, drawsNeeded(static_cast<double>(hits) / static_cast<double>(nq),
+                                            p.ransac_confidence, p.ransac_iterations));
+      }
+    }
+  }
+  return best;
+}
+
+// Least-squares refinement of a hypothesis over re-associated corners, then its score:
+// the inlier share of the smaller landmark times the fit of their residuals.
+std::optional<LandmarkMatch> refineHypothesis(const Rigid<float>& best,
+                                              const PreparedLandmark& query,
+                                              const PreparedLandmark& stored,
+                                              const ViewCellParams& p, std::size_t required,
+                                              MatcherWorkspace& workspace) {
+  const double radius_squared = p.inlier_distance * p.inlier_distance;
+  Rigid<double> refined{best.c, best.s, best.tx, best.ty};
+  for (int round = 0; round < kRefinementRounds; ++round) {
+    if (associate(refined, query, stored, radius_squared, workspace) < 3) {
+      return std::nullopt;
+    }
+    refined = fitCorrespondences(query, stored, workspace);
+  }
+  const std::size_t inliers = associate(refined, query, stored, radius_squared, workspace);
+  if (inliers < required) {
+    return std::nullopt;
+  }
+  double residual_sum = 0.0;
+  for (std::size_t k = 0; k < stored.size(); ++k) {
+    if (workspace.stored_owner[k] >= 0) {
+      residual_sum += workspace.stored_residual[k];
+    }
+  }
+  const std::size_t smaller = std::min(query.size(), stored.size());
+  LandmarkMatch result;
+  result.relative = {refined.tx, refined.ty, std::atan2(refined.s, refined.c)};
+  result.inliers = inliers;
+  result.rms = std::sqrt(residual_sum / static_cast<double>(inliers));
+  const double fit = 1.0 - (result.rms * result.rms) / radius_squared;
+  result.score =
+      std::clamp(static_cast<double>(inliers) / static_cast<double>(smaller) * fit, 0.0, 1.0);
+  return result;
+}
+
 }  // namespace
 
 PreparedLandmark::PreparedLandmark(const Landmark& landmark, const ViewCellParams& params) {
@@ -234,95 +336,19 @@ std::optional<LandmarkMatch> LandmarkMatcher::match(const PreparedLandmark& quer
                                                     const PreparedLandmark& stored,
                                                     std::uint64_t stream,
                                                     MatcherWorkspace& workspace) const {
-  const std::size_t nq = query.size();
-  const std::size_t smaller = std::min(nq, stored.size());
+  const std::size_t smaller = std::min(query.size(), stored.size());
   if (smaller < params_.min_corners || query.pairs().empty() || stored.pairs().empty()) {
     return std::nullopt;
   }
-  // The weakest acceptable match; the 1e-9 keeps e.g. 0.5 · 30 from rounding up to 16.
-  const std::size_t required = std::max(
-      params_.min_inliers, static_cast<std::size_t>(std::ceil(
-                               params_.min_inlier_ratio * static_cast<double>(smaller) - 1e-9)));
+  const std::size_t required = requiredInliers(params_, smaller);
   if (required > smaller) {
     return std::nullopt;
   }
-  const auto radius_squared = static_cast<float>(params_.inlier_distance * params_.inlier_distance);
-  const auto tolerance = static_cast<float>(params_.pair_distance_tolerance);
-  const mcl::IndexDraws draws(mcl::splitMix64(params_.seed) ^ mcl::splitMix64(~stream));
-  const std::vector<CornerPair>& stored_pairs = stored.pairs();
-  const std::vector<CornerPair>& query_pairs = query.pairs();
-
-  std::size_t limit = drawsNeeded(static_cast<double>(required) / static_cast<double>(nq),
-                                  params_.ransac_confidence, params_.ransac_iterations);
-  std::size_t best_inliers = 0;
-  Rigid<float> best;
-  for (std::size_t draw = 0; draw < limit; ++draw) {
-    const CornerPair& qp = query_pairs[uniformIndex(draws, 2 * draw, query_pairs.size())];
-    // The check corner: uniform over the query corners other than the pair's two.
-    std::size_t check = uniformIndex(draws, 2 * draw + 1, nq - 2);
-    check += check >= std::min(qp.first, qp.second) ? 1 : 0;
-    check += check >= std::max(qp.first, qp.second) ? 1 : 0;
-    const float qax = query.x()[qp.first];
-    const float qay = query.y()[qp.first];
-    const float qbx = query.x()[qp.second];
-    const float qby = query.y()[qp.second];
-    const float qcx = query.x()[check];
-    const float qcy = query.y()[check];
-    auto it = std::lower_bound(
-        stored_pairs.begin(), stored_pairs.end(), qp.distance - tolerance,
-        [](const CornerPair& pair, float distance) { return pair.distance < distance; });
-    for (; it != stored_pairs.end() && it->distance <= qp.distance + tolerance; ++it) {
-      for (int orientation = 0; orientation < 2; ++orientation) {
-        const std::uint16_t sa = orientation == 0 ? it->first : it->second;
-        const std::uint16_t sb = orientation == 0 ? it->second : it->first;
-        const Rigid<float> t = fromSegments(qax, qay, qbx, qby, stored.x()[sa], stored.y()[sa],
-                                            stored.x()[sb], stored.y()[sb]);
-        if (countWithin(t.applyX(qcx, qcy), t.applyY(qcx, qcy), stored, radius_squared) == 0) {
-          continue;
-        }
-        // Ties keep the earlier hypothesis; the refinement settles the fit.
-        const std::size_t target = std::max(required, best_inliers + 1);
-        const std::size_t hits = countInliers(t, query, stored, radius_squared, target);
-        if (hits < target) {
-          continue;
-        }
-        best_inliers = hits;
-        best = t;
-        limit = std::min(limit, drawsNeeded(static_cast<double>(hits) / static_cast<double>(nq),
-                                            params_.ransac_confidence, params_.ransac_iterations));
-      }
-    }
-  }
-  if (best_inliers == 0) {
+  const Hypothesis best = bestHypothesis(query, stored, params_, required, stream);
+  if (best.inliers == 0) {
     return std::nullopt;
   }
-
-  const double radius_squared_d = params_.inlier_distance * params_.inlier_distance;
-  Rigid<double> refined{best.c, best.s, best.tx, best.ty};
-  for (int round = 0; round < kRefinementRounds; ++round) {
-    if (associate(refined, query, stored, radius_squared_d, workspace) < 3) {
-      return std::nullopt;
-    }
-    refined = fitCorrespondences(query, stored, workspace);
-  }
-  const std::size_t inliers = associate(refined, query, stored, radius_squared_d, workspace);
-  if (inliers < required) {
-    return std::nullopt;
-  }
-  double residual_sum = 0.0;
-  for (std::size_t k = 0; k < stored.size(); ++k) {
-    if (workspace.stored_owner[k] >= 0) {
-      residual_sum += workspace.stored_residual[k];
-    }
-  }
-  LandmarkMatch result;
-  result.relative = {refined.tx, refined.ty, std::atan2(refined.s, refined.c)};
-  result.inliers = inliers;
-  result.rms = std::sqrt(residual_sum / static_cast<double>(inliers));
-  const double fit = 1.0 - (result.rms * result.rms) / radius_squared_d;
-  result.score =
-      std::clamp(static_cast<double>(inliers) / static_cast<double>(smaller) * fit, 0.0, 1.0);
-  return result;
+  return refineHypothesis(best.transform, query, stored, params_, required, workspace);
 }
 
 }  // namespace bioloc

@@ -248,7 +248,7 @@ TEST_F(MclLocalizerTest, GaussianInitialisationHasTheRequestedSpread) {
 TEST_F(MclLocalizerTest, MisuseIsReported) {
   MclLocalizer mcl(world_.field, world_.free_mask, MclParams{});
   EXPECT_EQ(mcl.estimate().confidence, 0.0);
-  EXPECT_THROW(mcl.update({}, LaserScan{}), std::logic_error);
+  EXPECT_THROW(mcl.predict({}), std::logic_error);
   EXPECT_THROW(mcl.initializeGaussian({}, -1.0, 0.1), ConfigError);
   MclParams bad;
   bad.max_particles = 10;

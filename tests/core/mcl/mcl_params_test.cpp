@@ -28,8 +28,8 @@ TEST(MclParams, DefaultsAreNav2Amcl) {
   EXPECT_EQ(p.resample_interval, 1u);
   EXPECT_EQ(p.recovery_alpha_slow, 0.0);
   EXPECT_EQ(p.recovery_alpha_fast, 0.0);
-  EXPECT_EQ(p.update_min_d, 0.25);
-  EXPECT_EQ(p.update_min_a, 0.2);
+  EXPECT_EQ(p.gate.min_distance, 0.25);
+  EXPECT_EQ(p.gate.min_angle, 0.2);
   // nav2's pf_z = 0.99, read as the probability it is documented to be.
   EXPECT_NEAR(p.kld_z, mcl::kldZFromProbability(0.99), 1e-12);
   EXPECT_NO_THROW(validateMclParams(p));
@@ -76,8 +76,8 @@ TEST(MclParams, ValidationRejectsEachBadField) {
       [](MclParams& p) { p.resample_interval = 0; },
       [](MclParams& p) { p.recovery_alpha_slow = 1.5; },
       [](MclParams& p) { p.recovery_alpha_fast = -0.1; },
-      [](MclParams& p) { p.update_min_d = -1.0; },
-      [=](MclParams& p) { p.update_min_a = nan; },
+      [](MclParams& p) { p.gate.min_distance = -1.0; },
+      [=](MclParams& p) { p.gate.min_angle = nan; },
   };
   for (std::size_t i = 0; i < breakers.size(); ++i) {
     MclParams p;

@@ -12,7 +12,7 @@
 #include "bioloc/core/laser_scan.hpp"
 #include "bioloc/core/likelihood_grid.hpp"
 #include "bioloc/core/pose2d.hpp"
-#include "bioloc/core/posecell/brick_field.hpp"
+#include "bioloc/core/posecell/detail/brick_field.hpp"
 #include "bioloc/core/posecell/pose_cell_geometry.hpp"
 
 namespace bioloc::posecell::reference {

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "bioloc/core/error.hpp"
-#include "bioloc/core/posecell/brick_field.hpp"
+#include "bioloc/core/posecell/detail/brick_field.hpp"
 #include "bioloc/core/posecell/pose_cell_geometry.hpp"
 #include "bioloc/core/posecell/pose_cell_params.hpp"
 

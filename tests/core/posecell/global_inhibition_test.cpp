@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bioloc/core/posecell/activity_ops.hpp"
+#include "bioloc/core/posecell/detail/activity_ops.hpp"
 #include "core/posecell/dense_reference.hpp"
 
 namespace bioloc::posecell {

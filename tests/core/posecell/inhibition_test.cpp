@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bioloc/core/posecell/gaussian_spread.hpp"
+#include "bioloc/core/posecell/detail/gaussian_spread.hpp"
 #include "core/posecell/dense_reference.hpp"
 
 namespace bioloc::posecell {

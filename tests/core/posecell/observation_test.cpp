@@ -58,7 +58,7 @@ TEST_P(ObservationMatchesDense, OnRandomActivity) {
   const PoseCellGeometry g = ref::smallGeometry();
   std::mt19937 rng(11);
   const LikelihoodGrid grid = ref::randomLikelihood(resolution, rng);
-  ObservationModel model(grid, g);
+  ObservationModel model(shareGrid(grid), g);
   EXPECT_EQ(model.usesIntegerOffsets(), std::abs(resolution - 0.05) < 1e-12);
   for (const double gamma : {1.0, 10.0, 2.5}) {
     for (const std::size_t max_beams : {std::size_t{0}, std::size_t{17}}) {
@@ -102,7 +102,7 @@ TEST(ObservationModel, TruePoseKeepsTheMostActivity) {
   scan.angle_increment = 0.3;
   scan.range_max = 5.0;
   scan.ranges.assign(20, 0.8f);
-  ObservationModel model(grid, g);
+  ObservationModel model(shareGrid(grid), g);
   model.apply(scan, 5.0, 0, field);
   int best_x = -1, best_y = -1;
   float best = 0.0f;
@@ -129,7 +129,7 @@ TEST(ObservationModel, ScanMatchingNowhereKillsAllActivity) {
   scan.angle_increment = 0.1;
   scan.range_max = 100.0;
   scan.ranges.assign(30, 50.0f);  // every endpoint far off the map
-  ObservationModel model(grid, g);
+  ObservationModel model(shareGrid(grid), g);
   const ObservationOutcome outcome = model.apply(scan, 10.0, 0, field);
   EXPECT_TRUE(outcome.activity_died);
   EXPECT_TRUE(field.empty());
@@ -145,7 +145,7 @@ TEST(ObservationModel, ScanWithoutValidBeamsChangesNothing) {
   LaserScan scan;
   scan.range_max = 5.0;
   scan.ranges.assign(10, std::numeric_limits<float>::quiet_NaN());
-  ObservationModel model(grid, g);
+  ObservationModel model(shareGrid(grid), g);
   const ObservationOutcome outcome = model.apply(scan, 10.0, 0, field);
   EXPECT_EQ(outcome.beams, 0u);
   EXPECT_FALSE(outcome.activity_died);

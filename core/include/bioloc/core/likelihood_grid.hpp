@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
+#include <utility>
 
 #include "bioloc/core/grid.hpp"
 
@@ -23,5 +25,15 @@ struct LikelihoodGrid {
   /// @brief The grid's placement.
   [[nodiscard]] const GridGeometry& geometry() const { return values.geometry; }
 };
+
+/// @brief A likelihood grid as the localizers hold it: built once per map, shared by every
+/// model that reads it (pose cells read the same field twice), never copied and never
+/// dangling, whoever goes first.
+using SharedLikelihoodGrid = std::shared_ptr<const LikelihoodGrid>;
+
+/// @brief Moves `grid` into shared ownership.
+[[nodiscard]] inline SharedLikelihoodGrid shareGrid(LikelihoodGrid grid) {
+  return std::make_shared<const LikelihoodGrid>(std::move(grid));
+}
 
 }  // namespace bioloc

@@ -6,16 +6,9 @@
 #include "bioloc/core/localizer.hpp"
 #include "bioloc/core/pose2d.hpp"
 #include "bioloc/core/trajectory.hpp"
+#include "bioloc/core/update_gate.hpp"
 
 namespace bioloc {
-
-/// @brief When a scan is worth a filter update: after this much motion since the last one.
-///
-/// Same rule as AMCL's update_min_d / update_min_a. Both zero means every scan updates.
-struct UpdateGate {
-  double min_distance = 0.25;  ///< metres travelled since the last update
-  double min_angle = 0.2;      ///< radians turned since the last update
-};
 
 /// @brief Feeds a stream of (odometry pose, scan) pairs to a Localizer and yields one pose
 /// per scan, whether or not the scan passed the gate.

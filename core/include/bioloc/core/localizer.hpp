@@ -43,8 +43,10 @@ class Localizer {
   /// @brief Belief around a known pose with standard deviations sigma_xy (m), sigma_theta (rad).
   virtual void initializeGaussian(const Pose2D& mean, double sigma_xy, double sigma_theta) = 0;
   /// @brief One filter step: move by the odometry motion (robot frame of the previous
-  /// update) and weigh against the scan.
-  virtual void update(const Pose2D& motion, const LaserScan& scan) = 0;
+  /// update) and weigh against the scan. Before any initialization it starts globally
+  /// (both methods: no prior means "anywhere on the map").
+  /// @return the estimate after this step, the same as estimate() then returns.
+  virtual PoseEstimate update(const Pose2D& motion, const LaserScan& scan) = 0;
   /// @brief The current best pose.
   [[nodiscard]] virtual PoseEstimate estimate() const = 0;
   /// @brief How many times the belief was re-initialized over the free space during

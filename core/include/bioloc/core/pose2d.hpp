@@ -12,6 +12,19 @@ inline double normalizeAngle(double angle) {
   return angle;
 }
 
+/// @brief normalizeAngle for the hot loops, where angles are sums or differences of a
+/// couple of wrapped angles: one conditional ±2π almost always suffices and avoids
+/// std::remainder (which dominated MCL's motion step); anything else falls back to it.
+inline double wrapAngle(double a) {
+  constexpr double kPi = std::numbers::pi;
+  if (a > kPi) {
+    a -= 2.0 * kPi;
+  } else if (a <= -kPi) {
+    a += 2.0 * kPi;
+  }
+  return a > -kPi && a <= kPi ? a : normalizeAngle(a);
+}
+
 /// @brief A planar pose: position in metres, heading in radians (counter-clockwise from +x).
 struct Pose2D {
   double x = 0.0;

@@ -7,12 +7,12 @@
 #include <optional>
 #include <string>
 
+#include "bioloc/core/map_localizer.hpp"
+#include "bioloc/core/occupancy_grid.hpp"
 #include "bioloc/core/trajectory.hpp"
 #include "bioloc/core/viewcells/view_cell_relocalizer.hpp"
 #include "bioloc/frontend/carmen_messages.hpp"
 #include "bioloc/frontend/localization_config.hpp"
-#include "bioloc/frontend/localizer_factory.hpp"
-#include "bioloc/maps/occupancy_grid.hpp"
 
 namespace bioloc {
 

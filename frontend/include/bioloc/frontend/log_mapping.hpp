@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "bioloc/core/occupancy_grid.hpp"
 #include "bioloc/maps/log_odds_mapper.hpp"
-#include "bioloc/maps/occupancy_grid.hpp"
 
 namespace bioloc {
 

@@ -4,7 +4,7 @@
 
 #include "bioloc/frontend/localization_run.hpp"
 #include "bioloc/frontend/rosbag_reader.hpp"
-#include "bioloc/maps/occupancy_grid.hpp"
+#include "bioloc/core/occupancy_grid.hpp"
 
 namespace bioloc {
 

@@ -4,8 +4,8 @@
 
 #include "bioloc/core/grid.hpp"
 #include "bioloc/core/laser_scan.hpp"
+#include "bioloc/core/occupancy_grid.hpp"
 #include "bioloc/core/pose2d.hpp"
-#include "bioloc/maps/occupancy_grid.hpp"
 
 namespace bioloc {
 

@@ -4,8 +4,8 @@
 #include <optional>
 #include <vector>
 
+#include "bioloc/core/occupancy_grid.hpp"
 #include "bioloc/maps/ground_surface.hpp"
-#include "bioloc/maps/occupancy_grid.hpp"
 #include "bioloc/maps/z_reference.hpp"
 
 namespace bioloc {

@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <limits>
 
+#include "bioloc/core/occupancy_grid.hpp"
 #include "bioloc/maps/ground_surface.hpp"
-#include "bioloc/maps/occupancy_grid.hpp"
 #include "bioloc/maps/octomap_tree.hpp"
 #include "bioloc/maps/z_reference.hpp"
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 
-#include "bioloc/maps/occupancy_grid.hpp"
+#include "bioloc/core/occupancy_grid.hpp"
 #include "bioloc/maps/pgm_io.hpp"
 #include "bioloc/maps/ros_map_metadata.hpp"
 

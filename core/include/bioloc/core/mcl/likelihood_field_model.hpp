@@ -27,8 +27,11 @@ struct LikelihoodFieldSettings {
 /// evenly spaced ones are used (all of them when n ≤ max_beams).
 class LikelihoodFieldModel {
  public:
-  /// @brief A model reading `field`, which must outlive it.
-  LikelihoodFieldModel(const LikelihoodGrid& field, const LikelihoodFieldSettings& settings);
+  /// @brief A model reading `field` (shared).
+  LikelihoodFieldModel(SharedLikelihoodGrid field, const LikelihoodFieldSettings& settings);
+  /// @brief A model reading a copy of `field`.
+  LikelihoodFieldModel(const LikelihoodGrid& field, const LikelihoodFieldSettings& settings)
+      : LikelihoodFieldModel(shareGrid(field), settings) {}
 
   /// @brief Selects the beams of a scan and precomputes their endpoints in the robot frame
   /// (through scan.sensor_offset). Returns the number of beams selected.
@@ -51,7 +54,7 @@ class LikelihoodFieldModel {
   template <typename Sink>
   void forEachBeam(const Pose2D& pose, Sink&& sink) const;
 
-  const LikelihoodGrid* field_;
+  SharedLikelihoodGrid field_;
   LikelihoodFieldSettings settings_;
   double z_rand_term_ = 0.0;        // z_rand / range_max of the current scan
   std::vector<double> endpoint_x_;  // robot frame, in cells (metres / resolution)

@@ -36,13 +36,17 @@ class MclLocalizer : public Localizer {
  public:
   /// @brief A filter on a likelihood field (exp(-d²/2σ_hit²), see
   /// mcl::LikelihoodFieldModel) and a mask of free cells (non-zero = free) for
-  /// global initialisation and recovery. `field` must outlive the localizer; the mask is
-  /// copied. The filter starts empty: call an initialize function before update().
+  /// global initialisation and recovery. `field` is shared; the mask is copied. The
+  /// filter starts empty: an update() before any initialize call starts globally.
   /// @throws ConfigError for invalid params, an empty field, a field value outside [0, 1],
   ///         a field outside checkMapGeometry's bounds (ResourceLimitError beyond
   ///         kMaxMapCells) or a mask without free cells.
-  MclLocalizer(const LikelihoodGrid& field, const Grid2D<std::uint8_t>& free_mask,
+  MclLocalizer(SharedLikelihoodGrid field, const Grid2D<std::uint8_t>& free_mask,
                const MclParams& params);
+  /// @brief The same on a copy of `field`.
+  MclLocalizer(const LikelihoodGrid& field, const Grid2D<std::uint8_t>& free_mask,
+               const MclParams& params)
+      : MclLocalizer(shareGrid(field), free_mask, params) {}
 
   /// @brief max_particles poses uniform over the free cells, uniform heading.
   void initializeGlobal() override;
@@ -56,10 +60,11 @@ class MclLocalizer : public Localizer {
   /// When the motion has carried every particle off the map (an odometry jump), the filter
   /// re-initializes globally before weighing, and counts it (reinitializations()), as the
   /// pose cells do when their activity leaves the map. The update gate (update_min_d /
-  /// update_min_a) is the driver's job.
-  /// @throws std::logic_error before initialisation; ConfigError for a non-finite motion;
-  ///         InputError for a scan with usable beams but no finite range_max.
-  void update(const Pose2D& motion, const LaserScan& scan) override;
+  /// update_min_a) is the caller's job (UpdateGate). Before any initialization it starts
+  /// globally, as the pose cells do.
+  /// @throws ConfigError for a non-finite motion; InputError for a scan with usable beams
+  ///         but no finite range_max.
+  PoseEstimate update(const Pose2D& motion, const LaserScan& scan) override;
   /// @brief The heaviest cluster's weighted mean and covariance; confidence is its weight
   /// share. Before initialisation: the zero pose with confidence 0.
   [[nodiscard]] PoseEstimate estimate() const override;
@@ -102,6 +107,8 @@ class MclLocalizer : public Localizer {
  private:
   void resetToUniformWeights();
   void resetRecoveryAverages();
+  // A fresh particle set: uniform weights, recovery averages and resampling clock reset.
+  void startNewBelief();
   void updateRecoveryAverages(double log_mean_likelihood);
   [[nodiscard]] std::size_t kldResampleSize(double recovery_probability, std::uint64_t epoch);
   void computeEstimate() const;

@@ -5,6 +5,8 @@
 #include <string_view>
 #include <vector>
 
+#include "bioloc/core/update_gate.hpp"
+
 namespace bioloc {
 
 /// @brief How the per-beam likelihoods of one scan combine into a particle weight.
@@ -49,8 +51,8 @@ struct MclParams {
   double recovery_alpha_slow = 0.0;   ///< [recovery_alpha_slow] 0 = recovery off (nav2)
   double recovery_alpha_fast = 0.0;   ///< [recovery_alpha_fast] 0 = recovery off (nav2)
 
-  double update_min_d = 0.25;  ///< [update_min_d] metres moved before an update (driver gate)
-  double update_min_a = 0.2;   ///< [update_min_a] radians turned before an update (driver gate)
+  /// [update_min_d, update_min_a] motion before an update (the caller's gate)
+  UpdateGate gate{0.25, 0.2};
 
   std::uint64_t seed = 0;  ///< seed of the counter-based random numbers (CLI --seed)
 };

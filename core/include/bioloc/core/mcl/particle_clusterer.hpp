@@ -34,6 +34,10 @@ class ParticleClusterer {
   [[nodiscard]] std::size_t clusterCount() const { return cluster_count_; }
 
  private:
+  // The steps of heaviestCluster(), in order.
+  void binParticles(std::span<const Pose2D> poses);
+  void joinNeighbouringBins();
+  std::uint32_t heaviestRoot(std::span<const double> weights, bool uniform);  // counts clusters
   std::uint32_t findRoot(std::uint32_t bin);
 
   tsl::robin_map<std::uint64_t, std::uint32_t, KldBinHash> bin_index_;  // packed bin -> dense index

@@ -6,8 +6,8 @@
 
 #include "bioloc/core/laser_scan.hpp"
 #include "bioloc/core/likelihood_grid.hpp"
-#include "bioloc/core/posecell/beam_endpoints.hpp"
-#include "bioloc/core/posecell/brick_field.hpp"
+#include "bioloc/core/posecell/detail/beam_endpoints.hpp"
+#include "bioloc/core/posecell/detail/brick_field.hpp"
 
 namespace bioloc::posecell {
 
@@ -39,8 +39,8 @@ struct ObservationOutcome {
 class ObservationModel {
  public:
   ObservationModel() = default;
-  /// @brief A model reading `grid` (copied) for the given network.
-  ObservationModel(const LikelihoodGrid& grid, const PoseCellGeometry& cells);
+  /// @brief A model reading `grid` (shared) for the given network.
+  ObservationModel(SharedLikelihoodGrid grid, const PoseCellGeometry& cells);
 
   /// @brief Weighs `field` by the scan (see the class comment).
   ObservationOutcome apply(const LaserScan& scan, double gamma, std::size_t max_beams,
@@ -60,7 +60,7 @@ class ObservationModel {
   }
   void rowSums(int ix0, int iy, int itheta, float* sums) const;
 
-  LikelihoodGrid grid_;
+  SharedLikelihoodGrid grid_ = shareGrid({});
   PoseCellGeometry cells_;
   int ratio_ = 0;  // k_xy / resolution when whole (and origins agree), else 0
   // Integer path: the grid padded with its outside value, columns split by residue

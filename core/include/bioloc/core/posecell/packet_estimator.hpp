@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 
 #include "bioloc/core/pose2d.hpp"
-#include "bioloc/core/posecell/brick_field.hpp"
+#include "bioloc/core/posecell/detail/brick_field.hpp"
 
 namespace bioloc::posecell {
 
@@ -35,6 +35,12 @@ class PacketEstimator {
   [[nodiscard]] PacketEstimate estimate(const BrickField& field, float threshold_fraction);
 
  private:
+  // The steps of estimate(), in order.
+  void markMembers(const BrickField& field, float threshold);
+  void joinNeighbours(const BrickField& field);
+  std::int32_t labelComponents(const BrickField& field);  // returns the heaviest
+  void cacheHeadings(const PoseCellGeometry& g);
+  void summarize(const BrickField& field, std::int32_t best, PacketEstimate& out);
   std::int32_t find(std::int32_t i);
 
   std::vector<std::int32_t> parent_;     // per brick cell; -1: not in any packet

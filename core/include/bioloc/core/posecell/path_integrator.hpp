@@ -3,8 +3,8 @@
 #include <vector>
 
 #include "bioloc/core/pose2d.hpp"
-#include "bioloc/core/posecell/axis_pass.hpp"
-#include "bioloc/core/posecell/brick_field.hpp"
+#include "bioloc/core/posecell/detail/axis_pass.hpp"
+#include "bioloc/core/posecell/detail/brick_field.hpp"
 
 namespace bioloc::posecell {
 

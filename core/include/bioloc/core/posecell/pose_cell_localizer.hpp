@@ -31,10 +31,16 @@ class PoseCellLocalizer final : public Localizer {
  public:
   /// @brief observation_grid: what eqs. 4-5 read (the likelihood field by default, the
   /// occupancy 2x2-max grid in the paper preset); refinement_field: the smooth field the
-  /// refinement reads; free_mask: nonzero = free (for global starts). All are copied.
+  /// refinement reads (both shared, and may be the same grid); free_mask: nonzero = free
+  /// (for global starts; copied).
   /// Throws ConfigError for bad parameters or a mask without free space in the network.
-  PoseCellLocalizer(const LikelihoodGrid& observation_grid, const LikelihoodGrid& refinement_field,
+  PoseCellLocalizer(SharedLikelihoodGrid observation_grid, SharedLikelihoodGrid refinement_field,
                     const Grid2D<std::uint8_t>& free_mask, const PoseCellParams& params);
+  /// @brief The same on copies of the two grids.
+  PoseCellLocalizer(const LikelihoodGrid& observation_grid, const LikelihoodGrid& refinement_field,
+                    const Grid2D<std::uint8_t>& free_mask, const PoseCellParams& params)
+      : PoseCellLocalizer(shareGrid(observation_grid), shareGrid(refinement_field), free_mask,
+                          params) {}
 
   void initializeGlobal() override;
   /// @brief Activity around `mean`; a mean whose Gaussian lands nowhere on the map falls
@@ -42,7 +48,7 @@ class PoseCellLocalizer final : public Localizer {
   /// @throws ConfigError (checkGaussianPrior) for a non-finite mean or a negative or
   ///         non-finite sigma; the network is left as it was.
   void initializeGaussian(const Pose2D& mean, double sigma_xy, double sigma_theta) override;
-  void update(const Pose2D& motion, const LaserScan& scan) override;
+  PoseEstimate update(const Pose2D& motion, const LaserScan& scan) override;
   /// @brief The output pose: refined when refinement is on and was accepted, else the
   /// packet centroid.
   [[nodiscard]] PoseEstimate estimate() const override;
@@ -90,6 +96,8 @@ class PoseCellLocalizer final : public Localizer {
  private:
   void reinitialize(const char* reason);
   void refreshEstimate();
+  // The packet as the new raw and output estimate, before any refinement.
+  void adoptPacket(const posecell::PacketEstimate& packet);
   void consultViewCells(const LaserScan& scan);
 
   PoseCellNetwork network_;

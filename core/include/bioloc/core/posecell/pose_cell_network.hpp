@@ -7,9 +7,9 @@
 #include "bioloc/core/laser_scan.hpp"
 #include "bioloc/core/likelihood_grid.hpp"
 #include "bioloc/core/pose2d.hpp"
-#include "bioloc/core/posecell/axis_pass.hpp"
-#include "bioloc/core/posecell/brick_field.hpp"
-#include "bioloc/core/posecell/gaussian_spread.hpp"
+#include "bioloc/core/posecell/detail/axis_pass.hpp"
+#include "bioloc/core/posecell/detail/brick_field.hpp"
+#include "bioloc/core/posecell/detail/gaussian_spread.hpp"
 #include "bioloc/core/posecell/observation_model.hpp"
 #include "bioloc/core/posecell/packet_estimator.hpp"
 #include "bioloc/core/posecell/path_integrator.hpp"
@@ -40,8 +40,11 @@ struct PoseCellStageTimings {
 /// the same bits for any number of TBB threads.
 class PoseCellNetwork {
  public:
-  /// @brief A network over `observation_grid`'s extent, reading it in observe() (copied).
-  PoseCellNetwork(const LikelihoodGrid& observation_grid, const PoseCellParams& params);
+  /// @brief A network over `observation_grid`'s extent, reading it in observe() (shared).
+  PoseCellNetwork(SharedLikelihoodGrid observation_grid, const PoseCellParams& params);
+  /// @brief A network reading a copy of `observation_grid`.
+  PoseCellNetwork(const LikelihoodGrid& observation_grid, const PoseCellParams& params)
+      : PoseCellNetwork(shareGrid(observation_grid), params) {}
 
   /// @brief Placement and size of the cells.
   [[nodiscard]] const posecell::PoseCellGeometry& geometry() const { return geometry_; }

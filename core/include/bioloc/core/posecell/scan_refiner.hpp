@@ -6,7 +6,7 @@
 #include "bioloc/core/laser_scan.hpp"
 #include "bioloc/core/likelihood_grid.hpp"
 #include "bioloc/core/pose2d.hpp"
-#include "bioloc/core/posecell/beam_endpoints.hpp"
+#include "bioloc/core/posecell/detail/beam_endpoints.hpp"
 
 namespace bioloc::posecell {
 
@@ -29,8 +29,10 @@ struct RefinementResult {
 class ScanRefiner {
  public:
   ScanRefiner() = default;
-  /// @brief A refiner on `field` (copied). F is sampled at cell centres.
-  explicit ScanRefiner(const LikelihoodGrid& field) : field_(field) {}
+  /// @brief A refiner on `field` (shared). F is sampled at cell centres.
+  explicit ScanRefiner(SharedLikelihoodGrid field) : field_(std::move(field)) {}
+  /// @brief A refiner on a copy of `field`.
+  explicit ScanRefiner(const LikelihoodGrid& field) : ScanRefiner(shareGrid(field)) {}
 
   /// @brief Bilinear value of F at a world point; its gradient (per metre) into gx, gy.
   double sample(double x, double y, double& gx, double& gy) const;
@@ -46,7 +48,7 @@ class ScanRefiner {
  private:
   [[nodiscard]] float cellValue(int ix, int iy) const;
 
-  LikelihoodGrid field_;
+  SharedLikelihoodGrid field_ = shareGrid({});
   std::vector<std::size_t> beams_;
   BeamEndpoints endpoints_;
   std::vector<double> end_x_;  // robot frame, metres

@@ -1,7 +1,7 @@
 #pragma once
 
+#include "bioloc/core/occupancy_grid.hpp"
 #include "bioloc/frontend/sim/world.hpp"
-#include "bioloc/maps/occupancy_grid.hpp"
 
 namespace bioloc::sim {
 

@@ -1,11 +1,11 @@
-#include "bioloc/maps/likelihood_grid_builder.hpp"
+#include "bioloc/core/likelihood_grid_builder.hpp"
 
 #include <cmath>
 #include <cstddef>
 #include <string>
 
+#include "bioloc/core/distance_transform.hpp"
 #include "bioloc/core/error.hpp"
-#include "bioloc/maps/distance_transform.hpp"
 
 namespace bioloc {
 namespace {

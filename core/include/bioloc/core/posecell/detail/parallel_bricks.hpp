@@ -2,7 +2,7 @@
 
 #include <cstddef>
 
-#include "bioloc/core/parallel_loops.hpp"
+#include "bioloc/core/detail/parallel_loops.hpp"
 
 namespace bioloc::posecell {
 

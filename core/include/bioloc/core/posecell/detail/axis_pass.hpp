@@ -6,7 +6,7 @@
 
 #include <tbb/enumerable_thread_specific.h>
 
-#include "bioloc/core/posecell/brick_field.hpp"
+#include "bioloc/core/posecell/detail/brick_field.hpp"
 
 namespace bioloc::posecell {
 

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "bioloc/core/posecell/axis_pass.hpp"
-#include "bioloc/core/posecell/brick_field.hpp"
+#include "bioloc/core/posecell/detail/axis_pass.hpp"
+#include "bioloc/core/posecell/detail/brick_field.hpp"
 
 namespace bioloc::posecell {
 

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "bioloc/core/likelihood_grid.hpp"
-#include "bioloc/maps/occupancy_grid.hpp"
+#include "bioloc/core/occupancy_grid.hpp"
 
 namespace bioloc {
 

@@ -1,4 +1,4 @@
-#include "bioloc/maps/distance_transform.hpp"
+#include "bioloc/core/distance_transform.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <string>
+
+#include "bioloc/core/likelihood_grid_builder.hpp"
+#include "bioloc/core/mcl/mcl_params.hpp"
+#include "bioloc/core/posecell/pose_cell_params.hpp"
+#include "bioloc/core/update_gate.hpp"
+#include "bioloc/core/viewcells/view_cell_params.hpp"
+
+namespace bioloc {
+
+/// @brief What eqs. 4–5 read for the pose-cell observation update.
+enum class PoseCellObservation {
+  LikelihoodField,  ///< exp(-d²/2σ²) from the exact distance transform (default)
+  OccupancyMax,     ///< the paper's occupancy grid with the 2×2 max (faithful)
+};
+
+/// @brief Everything the pose-cell localizer needs besides the map and the scans.
+struct PoseCellSetup {
+  PoseCellParams network;
+  /// The likelihood field used by the observation update (when LikelihoodField) and by the
+  /// sub-cell refinement.
+  LikelihoodFieldParams field{0.1, 1.0};
+  PoseCellObservation observation = PoseCellObservation::LikelihoodField;
+  /// Update gating; zero means every scan updates the network.
+  UpdateGate gate{0.0, 0.0};
+  /// The local view cells (used when a run has landmarks).
+  ViewCellParams viewcells;
+};
+
+/// @brief Parameters of both localizers; one YAML file holds any subset of them
+/// (bioloc/frontend/localization_config.hpp reads and writes it).
+struct LocalizationConfig {
+  PoseCellSetup posecell;
+  MclParams mcl;
+};
+
+/// @brief Named presets: "default"; "paper" (pose-cell network as printed, no refinement,
+/// occupancy-max observation); "amcl", "augmented", "amcl_literal" (MCL presets).
+/// @throws ConfigError for an unknown name.
+LocalizationConfig localizationPreset(const std::string& name);
+
+/// @brief Checks every parameter of a pose-cell setup against its range (docs/PARAMETERS.md,
+/// "Valid ranges"): the network, the likelihood field, the gate and the view cells.
+/// @throws ParameterError naming the key as `posecell.key` or `viewcells.key`.
+void validate(const PoseCellSetup& setup);
+
+/// @brief Checks both localizers' parameters; see validate(PoseCellSetup) and
+/// validateMclParams.
+void validate(const LocalizationConfig& config);
+
+}  // namespace bioloc
