@@ -1,17 +1,20 @@
-// The only translation unit that includes PCL's filter and sample-consensus headers.
-// The ground plane is fitted with sample_consensus directly rather than through
-// pcl::SACSegmentation: the same RANSAC, but libpcl_segmentation (and libpcl_features
-// behind it) carried 160 000 of the 230 000 relocations every `bioloc` start paid for.
+// The only translation unit that includes PCL, for its sample-consensus RANSAC. The
+// ground plane is fitted with sample_consensus directly rather than through
+// pcl::SACSegmentation, and the voxel grid is bioloc's own: libpcl_segmentation,
+// libpcl_features and libpcl_filters (with search, kdtree, octree) carried 200 000 of the
+// 230 000 relocations every `bioloc` start paid for.
 #include "bioloc/frontend/cloud_filters.hpp"
 
-#include <pcl/filters/voxel_grid.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/ransac.h>
 #include <pcl/sample_consensus/sac_model_perpendicular_plane.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "bioloc/core/error.hpp"
@@ -94,16 +97,57 @@ Cloud3D voxelDownsample(const Cloud3D& cloud, double leaf_size) {
   if (!(leaf_size > 0.0 && std::isfinite(leaf_size))) {
     throw ConfigError("the voxel size must be a positive number of metres");
   }
-  if (cloud.empty()) return {};
-  pcl::VoxelGrid<pcl::PointXYZ> grid;
-  const auto leaf = static_cast<float>(leaf_size);
-  grid.setLeafSize(leaf, leaf, leaf);
-  grid.setInputCloud(toPcl(cloud));
-  pcl::PointCloud<pcl::PointXYZ> filtered;
-  grid.filter(filtered);
+  // PCL's VoxelGrid rule (cubes at multiples of the leaf, one centroid each, in the order
+  // of the cubes' linear index), with 64-bit keys so no extent overflows them.
+  const auto inverse = static_cast<float>(1.0 / leaf_size);
+  const auto cellOf = [inverse](float v) {
+    const float cell = std::floor(v * inverse);
+    // A cube index beyond ±2^62 cannot be keyed (and the cast would be undefined).
+    if (!(std::abs(cell) < 4.6e18f)) {
+      throw ConfigError("the voxel size is too small for the cloud's extent");
+    }
+    return static_cast<std::int64_t>(cell);
+  };
+  Eigen::Matrix<std::int64_t, 3, 1> low = Eigen::Matrix<std::int64_t, 3, 1>::Constant(INT64_MAX);
+  Eigen::Matrix<std::int64_t, 3, 1> high = Eigen::Matrix<std::int64_t, 3, 1>::Constant(INT64_MIN);
+  std::vector<std::size_t> finite;
+  finite.reserve(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Eigen::Vector3f& p = cloud[i];
+    if (!p.allFinite()) continue;
+    finite.push_back(i);
+    for (int a = 0; a < 3; ++a) {
+      low[a] = std::min(low[a], cellOf(p[a]));
+      high[a] = std::max(high[a], cellOf(p[a]));
+    }
+  }
+  if (finite.empty()) return {};
+  const Eigen::Matrix<std::int64_t, 3, 1> span =
+      high - low + Eigen::Matrix<std::int64_t, 3, 1>::Ones();
+  if (static_cast<double>(span[0]) * static_cast<double>(span[1]) * static_cast<double>(span[2]) >
+      9.0e18) {
+    throw ConfigError("the voxel size is too small for the cloud's extent");
+  }
+  std::vector<std::pair<std::int64_t, std::size_t>> keyed;  // (cube index, point index)
+  keyed.reserve(finite.size());
+  for (const std::size_t i : finite) {
+    const Eigen::Vector3f& p = cloud[i];
+    const std::int64_t key = (cellOf(p.x()) - low[0]) + (cellOf(p.y()) - low[1]) * span[0] +
+                             (cellOf(p.z()) - low[2]) * span[0] * span[1];
+    keyed.emplace_back(key, i);
+  }
+  std::sort(keyed.begin(), keyed.end());  // ties by point index: deterministic sums
   Cloud3D out;
-  out.reserve(filtered.size());
-  for (const pcl::PointXYZ& p : filtered) out.emplace_back(p.x, p.y, p.z);
+  for (std::size_t first = 0; first < keyed.size();) {
+    std::size_t last = first;
+    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+    while (last < keyed.size() && keyed[last].first == keyed[first].first) {
+      sum += cloud[keyed[last].second];
+      ++last;
+    }
+    out.push_back(sum / static_cast<float>(last - first));
+    first = last;
+  }
   return out;
 }
 

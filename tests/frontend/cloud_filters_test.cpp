@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <tuple>
@@ -53,6 +54,24 @@ TEST(CloudFilters, VoxelGridGivesOneCentroidPerOccupiedCube) {
   EXPECT_THROW(voxelDownsample(cloud, 0.0), ConfigError);
   EXPECT_THROW(voxelDownsample(cloud, -1.0), ConfigError);
   EXPECT_THROW(voxelDownsample(cloud, NAN), ConfigError);
+}
+
+TEST(CloudFilters, VoxelGridSkipsNonFinitePointsAndOrdersCubesByIndex) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const Cloud3D cloud = {{0.05f, 0.05f, 0.15f},
+                         {nan, 0.0f, 0.0f},
+                         {0.15f, 0.05f, 0.05f},
+                         {0.17f, 0.07f, 0.05f},
+                         {0.0f, INFINITY, 0.0f}};
+  const Cloud3D filtered = voxelDownsample(cloud, 0.1);
+  ASSERT_EQ(filtered.size(), 2u);
+  // x varies fastest, z slowest: the cube at (1, 0, 0) comes before the one at (0, 0, 1).
+  EXPECT_NEAR(filtered[0].x(), 0.16f, 1e-6);
+  EXPECT_NEAR(filtered[0].y(), 0.06f, 1e-6);
+  EXPECT_NEAR(filtered[1].z(), 0.15f, 1e-6);
+  EXPECT_TRUE(voxelDownsample({{nan, nan, nan}}, 0.1).empty());
+  EXPECT_THROW(voxelDownsample({{-1e30f, -1e30f, -1e30f}, {1e30f, 1e30f, 1e30f}}, 1e-3),
+               ConfigError);
 }
 
 // A noisy floor at z = 0.02 and a wall at x = 2 rising from z = 0.2.

@@ -24,10 +24,12 @@ struct GroundRemovalParams {
 Cloud3D removeGround(const Cloud3D& cloud, const GroundRemovalParams& params,
                      std::size_t* removed = nullptr);
 
-/// @brief Voxel-grid downsampling (PCL VoxelGrid): one point per occupied cube of edge
-/// `leaf_size`, the centroid of the points inside it. Cubes are aligned to multiples of
-/// leaf_size. All points must be finite.
-/// @throws ConfigError for a leaf size that is not positive and finite.
+/// @brief Voxel-grid downsampling (PCL VoxelGrid's rule): one point per occupied cube of
+/// edge `leaf_size`, the centroid of the points inside it, in the order of the cubes'
+/// linear index. Cubes are aligned to multiples of leaf_size. Non-finite points are
+/// skipped.
+/// @throws ConfigError for a leaf size that is not positive and finite, or so small that
+///         the cloud's extent holds more than 9e18 cubes.
 Cloud3D voxelDownsample(const Cloud3D& cloud, double leaf_size);
 
 }  // namespace bioloc
