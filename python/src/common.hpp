@@ -14,6 +14,7 @@
 #include "bioloc/core/pose2d.hpp"
 #include "bioloc/core/trajectory.hpp"
 #include "bioloc/frontend/localization_config.hpp"
+#include "bioloc/frontend/localization_run.hpp"
 
 namespace bioloc::python {
 
@@ -32,6 +33,7 @@ void registerMap(py::module_& m);
 void registerLocalizer(py::module_& m);
 void registerLogs(py::module_& m);
 void registerRun(py::module_& m);
+void registerStudyRun(py::module_& m);
 void registerEvaluate(py::module_& m);
 void registerCloud(py::module_& m);
 void registerTum(py::module_& m);
@@ -40,6 +42,24 @@ void registerTum(py::module_& m);
 /// such a YAML file), then `seed` (None: keep the configuration's seeds).
 LocalizationConfig configFromPython(const py::object& config, const std::string& preset,
                                     const std::optional<std::uint64_t>& seed);
+
+/// The arguments localize_log and run_localization share, as the run they describe.
+struct RunArguments {
+  LocalizationRunOptions options;
+  std::string log_path;
+  int threads = 0;  ///< > 0: TBB's cap during the run
+};
+
+/// The run options of localize_log's keyword arguments (checked: ConfigError, InputError).
+RunArguments runArguments(const py::object& log, const std::string& method,
+                          const std::optional<std::array<double, 3>>& initial_pose,
+                          const std::array<double, 2>& initial_sigma, const py::object& landmarks,
+                          const py::object& config, const std::string& preset, int threads,
+                          const std::optional<std::uint64_t>& seed, const std::string& laser);
+
+/// runLocalization with the GIL released and TBB capped per `threads`, its trajectory in
+/// stamp order (as `bioloc localize` writes it).
+LocalizationRunResult runWithoutGil(const OccupancyGrid& map, const RunArguments& run);
 
 /// A trajectory as a numpy structured array (stamp, x, y, yaw).
 py::array trajectoryToNumpy(const Trajectory& trajectory);

@@ -1,8 +1,6 @@
 // The extension module bioloc._core; the package bioloc re-exports its names.
 #include "common.hpp"
 
-namespace bioloc::python { void registerStudyRun(py::module_& m); }  // study_run.cpp
-
 PYBIND11_MODULE(_core, m) {
   namespace bp = bioloc::python;
   m.doc() =

@@ -11,6 +11,35 @@
 
 namespace bioloc::python {
 
+RunArguments runArguments(const py::object& log, const std::string& method,
+                          const std::optional<std::array<double, 3>>& initial_pose,
+                          const std::array<double, 2>& initial_sigma, const py::object& landmarks,
+                          const py::object& config, const std::string& preset, int threads,
+                          const std::optional<std::uint64_t>& seed, const std::string& laser) {
+  RunArguments run;
+  run.options.method = parseLocalizationMethod(method);
+  run.options.config = configFromPython(config, preset, seed);
+  if (initial_pose) run.options.initial_pose = poseOf(*initial_pose);
+  run.options.initial_sigma = initial_sigma;
+  if (!landmarks.is_none()) run.options.landmarks = pathOf(landmarks);
+  run.options.laser = parseLaserChoice(laser);
+  run.log_path = pathOf(log);
+  run.threads = threads;
+  return run;
+}
+
+LocalizationRunResult runWithoutGil(const OccupancyGrid& map, const RunArguments& run) {
+  py::gil_scoped_release release;
+  std::unique_ptr<tbb::global_control> control;
+  if (run.threads > 0) {
+    control = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    static_cast<std::size_t>(run.threads));
+  }
+  LocalizationRunResult r = runLocalization(map, run.log_path, run.options);
+  sortByStampWarning(r.trajectory);
+  return r;
+}
+
 void registerRun(py::module_& m) {
   m.def(
       "localize_log",
@@ -20,27 +49,9 @@ void registerRun(py::module_& m) {
          const py::object& config, const std::string& preset, int threads,
          const std::optional<std::uint64_t>& seed, const std::string& laser) {
         if (!map) throw ConfigError("map must be a bioloc.Map");
-        LocalizationRunOptions run;
-        run.method = parseLocalizationMethod(method);
-        run.config = configFromPython(config, preset, seed);
-        if (initial_pose) run.initial_pose = poseOf(*initial_pose);
-        run.initial_sigma = initial_sigma;
-        if (!landmarks.is_none()) run.landmarks = pathOf(landmarks);
-        run.laser = parseLaserChoice(laser);
-        const std::string log_path = pathOf(log);
-        Trajectory trajectory;
-        {
-          py::gil_scoped_release release;
-          std::unique_ptr<tbb::global_control> control;
-          if (threads > 0) {
-            control = std::make_unique<tbb::global_control>(
-                tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
-          }
-          LocalizationRunResult r = runLocalization(*map, log_path, run);
-          sortByStampWarning(r.trajectory);
-          trajectory = std::move(r.trajectory);
-        }
-        return trajectoryToNumpy(trajectory);
+        const RunArguments run = runArguments(log, method, initial_pose, initial_sigma, landmarks,
+                                              config, preset, threads, seed, laser);
+        return trajectoryToNumpy(runWithoutGil(*map, run).trajectory);
       },
       py::arg("map"), py::arg("log_path"), py::arg("method") = "posecell",
       py::arg("initial_pose") = py::none(),

@@ -2,14 +2,10 @@
 // costs (the counts and timings `bioloc compare` reports), the effective parameters of a
 // configuration (to validate a spec's overrides before any run and to hash them into run
 // ids), and the library's version.
-#include <tbb/global_control.h>
-
-#include <memory>
-
 #include "bioloc/core/error.hpp"
+#include "bioloc/core/occupancy_grid.hpp"
 #include "bioloc/frontend/localization_run.hpp"
 #include "bioloc/frontend/tum_io.hpp"
-#include "bioloc/core/occupancy_grid.hpp"
 #include "common.hpp"
 
 #ifndef BIOLOC_VERSION
@@ -17,8 +13,6 @@
 #endif
 
 namespace bioloc::python {
-
-void registerStudyRun(py::module_& m);  // called by module.cpp
 
 void registerStudyRun(py::module_& m) {
   m.attr("version") = BIOLOC_VERSION;
@@ -32,28 +26,16 @@ void registerStudyRun(py::module_& m) {
          const std::optional<std::uint64_t>& seed, const std::string& laser,
          const py::object& estimate_path) {
         if (!map) throw ConfigError("map must be a bioloc.Map");
-        LocalizationRunOptions run;
-        run.method = parseLocalizationMethod(method);
-        run.config = configFromPython(config, preset, seed);
-        if (initial_pose) run.initial_pose = poseOf(*initial_pose);
-        run.initial_sigma = initial_sigma;
-        if (!landmarks.is_none()) run.landmarks = pathOf(landmarks);
-        run.laser = parseLaserChoice(laser);
-        const std::string log_path = pathOf(log);
+        const RunArguments run = runArguments(log, method, initial_pose, initial_sigma, landmarks,
+                                              config, preset, threads, seed, laser);
         const std::optional<std::string> estimate =
-            estimate_path.is_none() ? std::nullopt : std::optional<std::string>(pathOf(estimate_path));
-        LocalizationRunResult r;
-        {
+            estimate_path.is_none() ? std::nullopt
+                                    : std::optional<std::string>(pathOf(estimate_path));
+        const LocalizationRunResult r = runWithoutGil(*map, run);
+        // The TUM file `bioloc localize` would write: scoring it gives the CLI's numbers.
+        if (estimate) {
           py::gil_scoped_release release;
-          std::unique_ptr<tbb::global_control> control;
-          if (threads > 0) {
-            control = std::make_unique<tbb::global_control>(
-                tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
-          }
-          r = runLocalization(*map, log_path, run);
-          sortByStampWarning(r.trajectory);
-          // The TUM file `bioloc localize` would write: scoring it gives the CLI's numbers.
-          if (estimate) writeTum(*estimate, r.trajectory);
+          writeTum(*estimate, r.trajectory);
         }
         py::dict out;
         out["trajectory"] = trajectoryToNumpy(r.trajectory);
