@@ -8,3 +8,9 @@ target_link_libraries(bioloc_frontend PUBLIC bioloc_maps bioloc_core
                       PRIVATE pcl_common pcl_sample_consensus)
 # ROS 1 bags: only frontend/src/rosbag_file.cpp includes rosbag (it pulls in boost).
 target_link_libraries(bioloc_frontend PRIVATE RosbagStorage::RosbagStorage)
+# Debian's PCL is built without sanitizers, where Eigen takes malloc's own alignment; under
+# ASan Eigen switches to its handmade aligned allocator. The one PCL translation unit must
+# allocate and free Eigen storage exactly as the prebuilt libpcl_sample_consensus does, or a
+# coefficient vector allocated there is freed here with the wrong function.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/frontend/src/cloud_filters.cpp PROPERTIES
+                            COMPILE_DEFINITIONS EIGEN_MALLOC_ALREADY_ALIGNED=1)
