@@ -8,6 +8,12 @@ install(TARGETS ${bioloc_libraries} EXPORT bioloc-targets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The bag backend that libbioloc_frontend opens (frontend/CMakeLists.txt): where it looks for
+# it, <libdir>/bioloc. Exported as bioloc::rosbag_backend, a module (not for linking).
+if(TARGET bioloc_rosbag)
+  install(TARGETS bioloc_rosbag EXPORT bioloc-targets
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/bioloc)
+endif()
 foreach(folder core maps frontend)
   if(TARGET bioloc_${folder})
     install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

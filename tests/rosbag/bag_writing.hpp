@@ -101,6 +101,22 @@ inline void writeBagFromLog(const std::filesystem::path& log, const std::filesys
   out.close();
 }
 
+/// Odometry on /odom and a five-beam scan on /scan (frame base_link) every 0.1 s for 2 s.
+inline void writeSmallBag(const std::filesystem::path& path) {
+  rosbag::Bag bag(path.string(), rosbag::bagmode::Write);
+  for (int k = 0; k <= 20; ++k) {
+    const double t = 0.1 * k;
+    bag.write("/odom", recordTime(t), odometryMessage(t, {0.01 * k, 0.0, 0.0}));
+    LaserScan s;
+    s.stamp = t;
+    s.angle_min = -3.0;
+    s.angle_increment = 1.5;
+    s.range_max = 12.0;
+    s.ranges = {1.0f, 2.0f, 1.5f, 0.8f, 2.2f};
+    bag.write("/scan", recordTime(t), scanMessage(s, "base_link"));
+  }
+}
+
 /// A PointCloud2 of float32 x, y, z (16-byte points, as Velodyne drivers lay them out).
 inline ros1::PointCloud2 cloudMessage(double t, const std::string& frame,
                                       const std::vector<Eigen::Vector3f>& points) {

@@ -15,25 +15,9 @@ namespace fs = std::filesystem;
 using test::bioloc;
 using test::contains;
 
-// Odometry and a four-beam scan every 0.1 s for 2 s, at the maze case's start pose.
-void writeSmallBag(const fs::path& path) {
-  rosbag::Bag bag(path.string(), rosbag::bagmode::Write);
-  for (int k = 0; k <= 20; ++k) {
-    const double t = 0.1 * k;
-    bag.write("/odom", test::recordTime(t), test::odometryMessage(t, {0.01 * k, 0.0, 0.0}));
-    LaserScan s;
-    s.stamp = t;
-    s.angle_min = -3.0;
-    s.angle_increment = 1.5;
-    s.range_max = 12.0;
-    s.ranges = {1.0f, 2.0f, 1.5f, 0.8f, 2.2f};
-    bag.write("/scan", test::recordTime(t), test::scanMessage(s, "base_link"));
-  }
-}
-
 class RosbagCli : public ::testing::Test {
  protected:
-  void SetUp() override { writeSmallBag(bag_); }
+  void SetUp() override { test::writeSmallBag(bag_); }
   test::ScratchDir scratch_;
   fs::path bag_ = scratch_.path() / "small.bag";
   std::string map_ = test::bundled("sim-maze-tracking/map.yaml").string();
