@@ -20,6 +20,12 @@
 #include "rosbag_structure.hpp"
 
 namespace bioloc::detail {
+
+// The never-destroyed rosbag::Bag of RosbagStorage's constructor. Of external linkage, so that
+// the compiler keeps the pointer and a leak checker sees the bag as reachable (a function's
+// static that is never read is optimized away, and the bag reported as leaked).
+rosbag::Bag* plugin_keeper = nullptr;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -180,8 +186,11 @@ RosbagStorage::RosbagStorage(const fs::path& path) {
   // Every rosbag::Bag loads its encryption plugin library through pluginlib (dlopen) and
   // unloads it when destroyed: tens of milliseconds per bag, most of a small bag's reading
   // time. One Bag that lives as long as the process keeps the library loaded for the others.
-  static const rosbag::Bag* const keep_plugins_loaded = new rosbag::Bag();
-  (void)keep_plugins_loaded;
+  static const bool kept = [] {
+    plugin_keeper = new rosbag::Bag();
+    return true;
+  }();
+  (void)kept;
   try {
     bag_.open(path.string(), rosbag::bagmode::Read);
   } catch (const rosbag::BagUnindexedException&) {
