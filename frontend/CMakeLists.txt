@@ -34,7 +34,8 @@ if(BUILD_SHARED_LIBS)
   set_target_properties(bioloc_rosbag PROPERTIES
     CXX_EXTENSIONS OFF
     EXPORT_NAME rosbag_backend
-    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bioloc
+    # Where libbioloc_frontend looks for it, wherever a parent project puts the libraries.
+    LIBRARY_OUTPUT_DIRECTORY $<TARGET_FILE_DIR:bioloc_frontend>/bioloc
     # Installed in <libdir>/bioloc; bioloc's own libraries are one level up.
     INSTALL_RPATH "$ORIGIN/..")
   bioloc_set_warnings(bioloc_rosbag)
