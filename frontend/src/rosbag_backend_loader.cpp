@@ -31,7 +31,7 @@ fs::path modulePath() {
   }
   Dl_info info{};
   if (dladdr(reinterpret_cast<const void*>(&modulePath), &info) == 0 || info.dli_fname == nullptr) {
-    return fs::path("bioloc") / kModuleName;  // not expected: leaves it to the loader's search
+    return kModuleName;  // not expected; a bare name leaves it to the dynamic loader's search
   }
   return fs::path(info.dli_fname).parent_path() / "bioloc" / kModuleName;
 }
