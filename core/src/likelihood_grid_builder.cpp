@@ -1,14 +1,25 @@
 #include "bioloc/core/likelihood_grid_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <string>
+#include <vector>
 
+#include "bioloc/core/detail/parallel_loops.hpp"
 #include "bioloc/core/distance_transform.hpp"
 #include "bioloc/core/error.hpp"
 
 namespace bioloc {
 namespace {
+
+/// Squared distances (in cells) tabulated up to this many entries; a larger clamp (a coarse
+/// map with a long max_distance) evaluates the Gaussian per cell instead.
+constexpr double kMaxTableEntries = 1 << 22;
+/// Rows per task of the occupancy-max grid.
+constexpr std::size_t kRowGrain = 16;
 
 void requirePositive(double value, const char* name) {
   if (!(std::isfinite(value) && value > 0.0)) {
@@ -17,26 +28,83 @@ void requirePositive(double value, const char* name) {
   }
 }
 
+/// The field value of a cell from its squared distance in cells: the distance as
+/// distanceToOccupied stores it (float metres), clamped to max_distance, through the
+/// Gaussian. Every path below computes exactly this, so the field has the same bits
+/// whichever way a cell's value is found.
+class FieldValue {
+ public:
+  FieldValue(const LikelihoodFieldParams& params, double resolution)
+      : scale_(-1.0 / (2.0 * params.sigma * params.sigma)),
+        max_distance_(params.max_distance),
+        max_distance_f_(static_cast<float>(params.max_distance)),
+        resolution_(resolution) {}
+
+  [[nodiscard]] float operator()(double squared_cells) const {
+    const auto d = static_cast<float>(std::sqrt(squared_cells) * resolution_);
+    const double di = d < max_distance_f_ ? d : max_distance_;  // +inf clamps too
+    return static_cast<float>(std::exp(scale_ * di * di));
+  }
+  /// @brief Whether a squared distance (in cells) is clamped to max_distance.
+  [[nodiscard]] bool clamped(double squared_cells) const {
+    return !(static_cast<float>(std::sqrt(squared_cells) * resolution_) < max_distance_f_);
+  }
+  /// @brief The value of every clamped distance.
+  [[nodiscard]] float far() const {
+    return static_cast<float>(std::exp(scale_ * max_distance_ * max_distance_));
+  }
+
+ private:
+  double scale_;
+  double max_distance_;
+  float max_distance_f_;
+  double resolution_;
+};
+
+/// The smallest integer squared distance (in cells) that clamps: every larger one clamps
+/// too (the stored distance grows with it), so the transform may drop sites from there on.
+double firstClampedSquare(const FieldValue& value, double max_distance, double resolution) {
+  const double estimate = std::floor(std::pow(max_distance / resolution, 2.0));
+  if (!(estimate < kMaxTableEntries)) return estimate;  // no table: an estimate is enough
+  double s = std::max(0.0, estimate - 2.0);
+  while (s > 0.0 && value.clamped(s)) s -= 1.0;  // step back below the float rounding
+  while (!value.clamped(s)) s += 1.0;
+  return s;
+}
+
 }  // namespace
 
 LikelihoodGrid buildLikelihoodField(const OccupancyGrid& map, const LikelihoodFieldParams& params) {
   requirePositive(params.sigma, "sigma");
   requirePositive(params.max_distance, "max_distance");
-  const Grid2D<float> distance = distanceToOccupied(map);
-  const double scale = -1.0 / (2.0 * params.sigma * params.sigma);
-  const auto max_distance = static_cast<float>(params.max_distance);
+  const GridGeometry& g = map.geometry();
+  const FieldValue value(params, g.resolution);
 
   LikelihoodGrid grid;
-  grid.values = Grid2D<float>(map.geometry(), 0.0f);
-  grid.outside_value =
-      static_cast<float>(std::exp(scale * params.max_distance * params.max_distance));
-  const std::size_t n = distance.cells.size();
-  const float* d = distance.cells.data();
-  float* out = grid.values.cells.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double di = d[i] < max_distance ? d[i] : params.max_distance;  // +inf clamps too
-    out[i] = static_cast<float>(std::exp(scale * di * di));
+  grid.outside_value = value.far();
+  grid.values.geometry = g;
+  grid.values.cells.resize(g.size());
+  const double limit = firstClampedSquare(value, params.max_distance, g.resolution);
+  // Squared distances are integers: below the clamp, one table entry per integer.
+  std::vector<float> table;
+  if (limit < kMaxTableEntries) {
+    table.resize(static_cast<std::size_t>(limit));
+    for (std::size_t s = 0; s < table.size(); ++s) table[s] = value(static_cast<double>(s));
   }
+  const float far = grid.outside_value;
+  const auto width = static_cast<std::size_t>(g.width);
+  // The transform ignores sites that clamp anyway, so cells far from any wall cost little.
+  const double site_limit = table.empty() ? std::numeric_limits<double>::infinity() : limit;
+  forEachSquaredDistanceRow(map, site_limit, [&](std::size_t iy, const double* squared) {
+    float* out = grid.values.cells.data() + iy * width;
+    if (table.empty()) {
+      for (std::size_t ix = 0; ix < width; ++ix) out[ix] = value(squared[ix]);
+      return;
+    }
+    for (std::size_t ix = 0; ix < width; ++ix) {
+      out[ix] = squared[ix] < limit ? table[static_cast<std::size_t>(squared[ix])] : far;
+    }
+  });
   return grid;
 }
 
@@ -49,25 +117,32 @@ LikelihoodGrid buildOccupancyMaxGrid(const OccupancyGrid& map) {
   shifted.height = g.size() == 0 ? 0 : g.height + 1;
 
   LikelihoodGrid grid;
-  grid.values = Grid2D<float>(shifted, 0.0f);
+  grid.values.geometry = shifted;
+  grid.values.cells.resize(shifted.size());
   grid.outside_value = 0.0f;
-  const std::vector<Occupancy>& cells = map.cells().cells;
+  const Occupancy* cells = map.cells().cells.data();
   const auto width = static_cast<std::size_t>(g.width);
+  const auto height = static_cast<std::size_t>(g.height);
   const auto shifted_width = static_cast<std::size_t>(shifted.width);
-  // Scatter each occupied cell into the four shifted cells whose 2x2 windows contain it:
-  // map cell (ix, iy) lies in the windows of shifted cells (ix..ix+1, iy..iy+1).
-  for (std::size_t iy = 0; iy < static_cast<std::size_t>(g.height); ++iy) {
-    for (std::size_t ix = 0; ix < width; ++ix) {
-      if (cells[iy * width + ix] != Occupancy::Occupied) {
-        continue;
-      }
-      float* base = grid.values.cells.data() + iy * shifted_width + ix;
-      base[0] = 1.0f;
-      base[1] = 1.0f;
-      base[shifted_width] = 1.0f;
-      base[shifted_width + 1] = 1.0f;
-    }
-  }
+  // Shifted cell (jx, jy) is 1 when any of map cells (jx-1..jx, jy-1..jy) is Occupied: each
+  // output row reads the two map rows under it, so rows are independent.
+  parallelFor(
+      shifted.size() == 0 ? 0 : height + 1, kRowGrain, [&](std::size_t begin, std::size_t end) {
+        std::vector<std::uint8_t> either(width);
+        for (std::size_t jy = begin; jy != end; ++jy) {
+          for (std::size_t ix = 0; ix < width; ++ix) {
+            const bool below = jy > 0 && cells[(jy - 1) * width + ix] == Occupancy::Occupied;
+            const bool above = jy < height && cells[jy * width + ix] == Occupancy::Occupied;
+            either[ix] = below || above ? 1 : 0;
+          }
+          float* out = grid.values.cells.data() + jy * shifted_width;
+          for (std::size_t jx = 0; jx <= width; ++jx) {
+            const bool left = jx > 0 && either[jx - 1] != 0;
+            const bool right = jx < width && either[jx] != 0;
+            out[jx] = left || right ? 1.0f : 0.0f;
+          }
+        }
+      });
   return grid;
 }
 

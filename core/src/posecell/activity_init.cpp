@@ -1,13 +1,18 @@
 #include "bioloc/core/posecell/activity_init.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <random>
 
+#include "bioloc/core/detail/parallel_loops.hpp"
 #include "bioloc/core/posecell/detail/activity_ops.hpp"
 
 namespace bioloc::posecell {
 
 namespace {
+
+// Network rows per task when finding the free cells.
+constexpr std::size_t kFreeRowGrain = 64;
 
 // Marks the pose cell holding each free map cell's centre. Centre sampling misses a free
 // map cell that is smaller than a pose cell and not under its centre; this catches it.
@@ -31,19 +36,43 @@ void markPoseCellsOfFreeMapCells(const PoseCellGeometry& geometry,
 
 std::vector<std::uint8_t> freeCells(const PoseCellGeometry& geometry,
                                     const Grid2D<std::uint8_t>& free_mask) {
-  std::vector<std::uint8_t> free(static_cast<std::size_t>(geometry.nx) * geometry.ny, 0);
+  const auto nx = static_cast<std::size_t>(geometry.nx);
+  const auto ny = static_cast<std::size_t>(geometry.ny);
+  std::vector<std::uint8_t> free(nx * ny, 0);
   const GridGeometry& mg = free_mask.geometry;
-  bool any = false;
-  for (int iy = 0; iy < geometry.ny; ++iy) {
-    for (int ix = 0; ix < geometry.nx; ++ix) {
-      const CellIndex c = mg.worldToCell(geometry.centerX(ix), geometry.centerY(iy));
-      if (mg.contains(c) && free_mask.cells[mg.offset(c)] != 0) {
-        free[static_cast<std::size_t>(iy) * geometry.nx + ix] = 1;
-        any = true;
-      }
-    }
+  // worldToCell is separable: the mask column of each network column and the mask row of
+  // each network row, once (-1 where the centre lies off the mask).
+  std::vector<int> mask_column(nx);
+  std::vector<int> mask_row(ny);
+  for (std::size_t ix = 0; ix < nx; ++ix) {
+    const int c = mg.worldToCell(geometry.centerX(static_cast<int>(ix)), 0.0).ix;
+    mask_column[ix] = c >= 0 && c < mg.width ? c : -1;
   }
-  if (!any) markPoseCellsOfFreeMapCells(geometry, free_mask, free);
+  for (std::size_t iy = 0; iy < ny; ++iy) {
+    const int r = mg.worldToCell(0.0, geometry.centerY(static_cast<int>(iy))).iy;
+    mask_row[iy] = r >= 0 && r < mg.height ? r : -1;
+  }
+  // Rows are independent, and the free count is an integer sum: the same for any split.
+  const std::size_t any = parallelReduce(
+      ny, kFreeRowGrain, std::size_t{0},
+      [&](std::size_t begin, std::size_t end) {
+        std::size_t found = 0;
+        for (std::size_t iy = begin; iy != end; ++iy) {
+          if (mask_row[iy] < 0) continue;
+          const std::uint8_t* mask =
+              free_mask.cells.data() +
+              static_cast<std::size_t>(mask_row[iy]) * static_cast<std::size_t>(mg.width);
+          std::uint8_t* out = free.data() + iy * nx;
+          for (std::size_t ix = 0; ix < nx; ++ix) {
+            const int c = mask_column[ix];
+            out[ix] = c >= 0 && mask[c] != 0 ? 1 : 0;
+            found += out[ix];
+          }
+        }
+        return found;
+      },
+      [](std::size_t a, std::size_t b) { return a + b; });
+  if (any == 0) markPoseCellsOfFreeMapCells(geometry, free_mask, free);
   return free;
 }
 

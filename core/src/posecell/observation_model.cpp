@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
+#include "bioloc/core/detail/parallel_loops.hpp"
 #include "bioloc/core/posecell/detail/parallel_bricks.hpp"
 
 namespace bioloc::posecell {
@@ -18,8 +20,34 @@ constexpr int kDenseRow = kE / 2;
 constexpr std::size_t kSerialBricksObserved = 8;
 // Independent partial sums over the beams of one cell.
 constexpr std::size_t kPartials = 4;
-// The padded copy is skipped (general path) beyond this many cells (256 MB of float).
-constexpr double kMaxPaddedCells = 64.0 * 1024 * 1024;
+// The padded copy may hold this many times the grid's cells (and at least
+// kMinPaddedBudget): enough to cover a LiDAR's reach around a building-sized map, a bounded
+// share of a campus-sized one. Beyond the pad, reads are bounds-checked (same values).
+constexpr double kPaddedBudgetFactor = 1.5;
+constexpr double kMinPaddedBudget = 16.0 * 1024 * 1024;
+// A pad that must grow at least doubles, so a run whose beams reach farther and farther
+// copies the grid a few times, not once per longer beam.
+constexpr int kMinPad = 64;
+// Padded rows per task when copying the grid.
+constexpr std::size_t kPadRowGrain = 16;
+
+// floor(a / b) and a - b * floor(a / b) for b > 0, whatever the sign of a.
+std::int64_t floorDiv(std::int64_t a, std::int64_t b) {
+  return a >= 0 ? a / b : -((-a + b - 1) / b);
+}
+std::int64_t floorMod(std::int64_t a, std::int64_t b) { return a - b * floorDiv(a, b); }
+
+// The largest pad p with (width + 2p + ratio) (height + 2p) <= budget cells.
+int largestPad(const GridGeometry& g, int ratio) {
+  const double budget =
+      std::max(kPaddedBudgetFactor * static_cast<double>(g.size()), kMinPaddedBudget);
+  const double w = g.width + ratio;  // whole columns per residue may add up to ratio - 1
+  const double h = g.height;
+  // 4p^2 + 2p (w + h) + w h - budget <= 0.
+  const double disc = (w + h) * (w + h) - 4.0 * (w * h - budget);
+  const double p = disc > 0.0 ? (std::sqrt(disc) - (w + h)) / 4.0 : 0.0;
+  return static_cast<int>(std::max(0.0, std::floor(p)));
+}
 
 // cells *= (sums * inv)^n over a row of 8, n by repeated squaring lane by lane (each
 // active lane sees exactly the products of a scalar power); inactive lanes hold 0 and
@@ -70,6 +98,7 @@ ObservationModel::ObservationModel(SharedLikelihoodGrid grid, const PoseCellGeom
   const bool aligned = std::abs(cells.origin_x - g.origin_x) < 1e-9 * g.resolution &&
                        std::abs(cells.origin_y - g.origin_y) < 1e-9 * g.resolution;
   ratio_ = whole && aligned ? static_cast<int>(std::lround(r)) : 0;
+  max_pad_ = ratio_ > 0 ? largestPad(g, ratio_) : 0;
   layer_cos_.resize(static_cast<std::size_t>(cells.ntheta));
   layer_sin_.resize(static_cast<std::size_t>(cells.ntheta));
   for (int t = 0; t < cells.ntheta; ++t) {
@@ -82,33 +111,43 @@ void ObservationModel::ensurePadding(double reach_m) {
   if (ratio_ == 0) return;
   const GridGeometry& g = grid_->geometry();
   // Endpoints reach reach_m from a cell centre; whole-row scoring reads up to 8 cells past
-  // the network's edge, which itself may overhang the grid by one cell.
+  // the network's edge, which itself may overhang the grid by one cell. Bricks whose reads
+  // would leave the pad are scored with bounds checks instead (brickInsidePad()).
   const int needed = static_cast<int>(std::ceil(reach_m / g.resolution)) + 9 * ratio_ + 2;
-  if (needed <= pad_) return;
+  if (needed <= pad_ || pad_ == max_pad_) return;
+  copyPadded(std::min(max_pad_, std::max({needed, 2 * pad_, kMinPad})));
+}
+
+void ObservationModel::copyPadded(int pad) {
+  const GridGeometry& g = grid_->geometry();
   const int r = ratio_;
-  const int width = (g.width + 2 * needed + r - 1) / r * r;  // whole columns per residue
-  const int height = g.height + 2 * needed;
-  const double cells = static_cast<double>(width) * height;
-  if (cells > kMaxPaddedCells) {
-    ratio_ = 0;  // too large a copy: fall back to bounds-checked reads for good
-    padded_.clear();
-    padded_.shrink_to_fit();
-    return;
-  }
-  pad_ = needed;
+  const int width = (g.width + 2 * pad + r - 1) / r * r;  // whole columns per residue
+  const int height = g.height + 2 * pad;
+  pad_ = pad;
   padded_width_ = width / r;
+  padded_height_ = height;
   residue_plane_ = static_cast<std::ptrdiff_t>(padded_width_) * height;
   // Column x of the padded grid goes to residue plane x % r, column x / r: the cells of a
-  // network row (x = ix * r + const) then read consecutive floats.
-  padded_.assign(static_cast<std::size_t>(cells), grid_->outside_value);
-  for (int iy = 0; iy < g.height; ++iy) {
-    const float* src = grid_->values.cells.data() + static_cast<std::ptrdiff_t>(iy) * g.width;
-    const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(iy + pad_) * padded_width_;
-    for (int ix = 0; ix < g.width; ++ix) {
-      const int x = ix + pad_;
-      padded_[static_cast<std::size_t>((x % r) * residue_plane_ + row + x / r)] = src[ix];
-    }
-  }
+  // network row (x = ix * r + const) then read consecutive floats. Rows are independent.
+  padded_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+  const float outside = grid_->outside_value;
+  parallelFor(
+      static_cast<std::size_t>(height), kPadRowGrain, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t y = begin; y != end; ++y) {
+          const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(y) * padded_width_;
+          for (int residue = 0; residue < r; ++residue) {
+            float* out = padded_.data() + residue * residue_plane_ + row;
+            std::fill(out, out + padded_width_, outside);
+          }
+          const int iy = static_cast<int>(y) - pad;
+          if (iy < 0 || iy >= g.height) continue;
+          const float* src = grid_->values.cells.data() + static_cast<std::ptrdiff_t>(iy) * g.width;
+          for (int ix = 0; ix < g.width; ++ix) {
+            const int x = ix + pad;
+            padded_[static_cast<std::size_t>((x % r) * residue_plane_ + row + x / r)] = src[ix];
+          }
+        }
+      });
 }
 
 void ObservationModel::prepareScan(const LaserScan& scan, std::size_t max_beams) {
@@ -138,6 +177,9 @@ void ObservationModel::buildOffsets(const BrickField& field) {
   const double res = grid_->geometry().resolution;
   if (ratio_ > 0) {
     offsets_.resize(nt * nb);
+    offset_x_.resize(nt * nb);
+    offset_y_.resize(nt * nb);
+    reach_ = OffsetReach{};
   } else {
     grid_dx_.resize(nt * nb);
     grid_dy_.resize(nt * nb);
@@ -157,9 +199,17 @@ void ObservationModel::buildOffsets(const BrickField& field) {
         // ix + (pad + ox) / ratio (pad + ox >= 0: the pad exceeds the reach).
         const auto ox = static_cast<std::int32_t>(std::floor(half + dx));
         const auto oy = static_cast<std::int32_t>(std::floor(half + dy));
-        const std::int32_t x = pad_ + ox;
-        offsets_[t * nb + k] = static_cast<std::int32_t>((x % ratio_) * residue_plane_) +
-                               oy * padded_width_ + x / ratio_;
+        const std::int64_t x = pad_ + ox;
+        // Used only by bricks whose reads all stay inside the pad, where it fits in 32 bits.
+        offsets_[t * nb + k] = static_cast<std::int32_t>(
+            floorMod(x, ratio_) * residue_plane_ + static_cast<std::int64_t>(oy) * padded_width_ +
+            floorDiv(x, ratio_));
+        offset_x_[t * nb + k] = ox;
+        offset_y_[t * nb + k] = oy;
+        reach_.lo_x = std::min(reach_.lo_x, ox);
+        reach_.hi_x = std::max(reach_.hi_x, ox);
+        reach_.lo_y = std::min(reach_.lo_y, oy);
+        reach_.hi_y = std::max(reach_.hi_y, oy);
       } else {
         grid_dx_[t * nb + k] = dx;
         grid_dy_[t * nb + k] = dy;
@@ -192,6 +242,39 @@ float ObservationModel::cellSum(int ix, int iy, int itheta) const {
     const CellIndex c{static_cast<int>(std::floor(gx + dx[k])),
                       static_cast<int>(std::floor(gy + dy[k]))};
     s[k % kPartials] += g.contains(c) ? grid_->values.cells[g.offset(c)] : grid_->outside_value;
+  }
+  return (s[0] + s[1]) + (s[2] + s[3]);
+}
+
+bool ObservationModel::brickInsidePad(const BrickCoord& b) const {
+  if (reach_.lo_x > reach_.hi_x) return true;  // no beam on any needed layer
+  const std::int64_t r = ratio_;
+  const std::int64_t x0 = static_cast<std::int64_t>(b.bx) * kE * r + pad_ + reach_.lo_x;
+  const std::int64_t x1 = (static_cast<std::int64_t>(b.bx) * kE + kE - 1) * r + pad_ + reach_.hi_x;
+  const std::int64_t y0 = static_cast<std::int64_t>(b.by) * kE * r + pad_ + reach_.lo_y;
+  const std::int64_t y1 = (static_cast<std::int64_t>(b.by) * kE + kE - 1) * r + pad_ + reach_.hi_y;
+  return x0 >= 0 && y0 >= 0 && x1 < static_cast<std::int64_t>(padded_width_) * r &&
+         y1 < padded_height_;
+}
+
+float ObservationModel::cellSumChecked(int ix, int iy, int itheta) const {
+  // The cellSum() of a pad as large as the reach: the same grid values (the outside value
+  // beyond the copy), in the same order.
+  const std::size_t nb = beams_.size();
+  const std::int64_t r = ratio_;
+  const std::int64_t width = static_cast<std::int64_t>(padded_width_) * r;
+  const std::int64_t cx = static_cast<std::int64_t>(ix) * r + pad_;
+  const std::int64_t cy = static_cast<std::int64_t>(iy) * r + pad_;
+  const std::int32_t* ox = offset_x_.data() + static_cast<std::size_t>(itheta) * nb;
+  const std::int32_t* oy = offset_y_.data() + static_cast<std::size_t>(itheta) * nb;
+  float s[kPartials] = {};
+  for (std::size_t k = 0; k < nb; ++k) {
+    const std::int64_t x = cx + ox[k];
+    const std::int64_t y = cy + oy[k];
+    const bool inside = x >= 0 && y >= 0 && x < width && y < padded_height_;
+    s[k % kPartials] += inside ? padded_[static_cast<std::size_t>((x % r) * residue_plane_ +
+                                                                  y * padded_width_ + x / r)]
+                               : grid_->outside_value;
   }
   return (s[0] + s[1]) + (s[2] + s[3]);
 }
@@ -246,6 +329,8 @@ ObservationOutcome ObservationModel::apply(const LaserScan& scan, double gamma,
           float best = 0.0f;
           // Rows outside the box are all zero.
           const BrickBox& box = field.box(i);
+          // Whole rows and unchecked reads where every beam stays inside the padded copy.
+          const bool fast = ratio_ > 0 && brickInsidePad(b);
           for (int lt = box.lo[2]; lt <= box.hi[2]; ++lt) {
             const int it = b.btheta * kE + lt;
             if (it >= cells_.ntheta) break;
@@ -255,11 +340,14 @@ ObservationOutcome ObservationModel::apply(const LaserScan& scan, double gamma,
               for (int lx = 0; lx < kE; ++lx) active += cells[row + lx] != 0.0f ? 1 : 0;
               if (active == 0) continue;
               const int iy = b.by * kE + ly;
-              if (ratio_ > 0 && active >= kDenseRow) {
+              if (fast && active >= kDenseRow) {
                 rowSums(b.bx * kE, iy, it, sums + row);
               } else {
                 for (int lx = 0; lx < kE; ++lx) {
-                  if (cells[row + lx] != 0.0f) sums[row + lx] = cellSum(b.bx * kE + lx, iy, it);
+                  if (cells[row + lx] == 0.0f) continue;
+                  const int ix = b.bx * kE + lx;
+                  sums[row + lx] =
+                      fast || ratio_ == 0 ? cellSum(ix, iy, it) : cellSumChecked(ix, iy, it);
                 }
               }
               for (int lx = 0; lx < kE; ++lx) {

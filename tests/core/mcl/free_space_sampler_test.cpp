@@ -4,8 +4,13 @@
 
 #include <cmath>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <random>
+#include <vector>
+
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include "bioloc/core/error.hpp"
 
@@ -63,6 +68,40 @@ TEST(FreeSpaceSampler, ExtremeUniformsStayInsideTheCell) {
     const Pose2D p = sampler.sample(just_below_one, ux, ux, ux);
     const CellIndex c = mask.geometry.worldToCell(p.x, p.y);
     EXPECT_EQ(c, (CellIndex{2, 3}));
+  }
+}
+
+// The runs of free cells enumerate exactly the free cells in row-major order (the order the
+// samples index), on masks wide and tall enough to split over threads, for any thread count.
+TEST(FreeSpaceSampler, FreeCellsAreTheMaskCellsInRowMajorOrderOnAnyThreadCount) {
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.width = 517;
+  g.height = 301;
+  std::mt19937 gen(3);
+  for (const double density : {0.02, 0.5, 0.97}) {
+    Grid2D<std::uint8_t> mask(g, 0);
+    std::bernoulli_distribution free(density);
+    std::vector<CellIndex> expected;
+    for (int iy = 0; iy < g.height; ++iy) {
+      for (int ix = 0; ix < g.width; ++ix) {
+        mask.at(ix, iy) = free(gen) ? 1 : 0;
+        if (mask.at(ix, iy) != 0) expected.push_back({ix, iy});
+      }
+    }
+    std::unique_ptr<FreeSpaceSampler> one;
+    {
+      const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+      one = std::make_unique<FreeSpaceSampler>(mask);
+    }
+    tbb::task_arena arena(4);
+    const auto four = arena.execute([&] { return std::make_unique<FreeSpaceSampler>(mask); });
+    ASSERT_EQ(one->freeCellCount(), expected.size());
+    ASSERT_EQ(four->freeCellCount(), expected.size());
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      ASSERT_EQ(one->freeCell(k), expected[k]) << "density " << density << " k " << k;
+      ASSERT_EQ(four->freeCell(k), expected[k]) << "density " << density << " k " << k;
+    }
   }
 }
 

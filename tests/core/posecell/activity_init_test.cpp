@@ -2,8 +2,12 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include "bioloc/core/posecell/packet_estimator.hpp"
 
@@ -90,6 +94,46 @@ TEST(UniformInitialization, FillsEveryFreeCellAtEveryHeading) {
   EXPECT_EQ(field.activeCellCount(), count);
   EXPECT_NEAR(field.sum(), 1.0, 1e-5);
   EXPECT_FLOAT_EQ(field.maxValue(), static_cast<float>(1.0 / static_cast<double>(count)));
+}
+
+// Each network cell is free when the mask cell under its centre is: checked cell by cell
+// against worldToCell, on a mask that neither aligns with the network nor covers it, for one
+// thread and for four.
+TEST(FreeCells, AreTheMaskCellsUnderTheCentresOnAnyThreadCount) {
+  GridGeometry map;
+  map.origin_x = -3.013;
+  map.origin_y = 2.071;
+  map.resolution = 0.03;
+  map.width = 811;
+  map.height = 437;
+  GridGeometry mask_geometry = map;
+  mask_geometry.origin_x += 0.4;  // part of the network lies off the mask
+  mask_geometry.origin_y -= 0.25;
+  Grid2D<std::uint8_t> mask(mask_geometry, 0);
+  std::mt19937 gen(8);
+  std::bernoulli_distribution free(0.6);
+  for (std::uint8_t& c : mask.cells) c = free(gen) ? 1 : 0;
+  const PoseCellGeometry g = PoseCellGeometry::covering(map, 0.1, std::numbers::pi / 36.0);
+  std::vector<std::uint8_t> one;
+  {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = freeCells(g, mask);
+  }
+  tbb::task_arena arena(4);
+  const std::vector<std::uint8_t> four = arena.execute([&] { return freeCells(g, mask); });
+  EXPECT_EQ(one, four);
+  ASSERT_EQ(one.size(), static_cast<std::size_t>(g.nx) * g.ny);
+  std::size_t off_mask = 0;
+  for (int iy = 0; iy < g.ny; ++iy) {
+    for (int ix = 0; ix < g.nx; ++ix) {
+      const CellIndex c = mask_geometry.worldToCell(g.centerX(ix), g.centerY(iy));
+      const bool on = mask_geometry.contains(c);
+      off_mask += on ? 0 : 1;
+      const std::uint8_t expected = on && mask.cells[mask_geometry.offset(c)] != 0 ? 1 : 0;
+      ASSERT_EQ(one[static_cast<std::size_t>(iy) * g.nx + ix], expected) << ix << " " << iy;
+    }
+  }
+  EXPECT_GT(off_mask, 0U);
 }
 
 TEST(Injection, SplitsTrilinearlyAndKeepsTheCentroid) {

@@ -1,8 +1,12 @@
 #include "bioloc/core/posecell/observation_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -150,6 +154,69 @@ TEST(ObservationModel, ScanWithoutValidBeamsChangesNothing) {
   EXPECT_EQ(outcome.beams, 0u);
   EXPECT_FALSE(outcome.activity_died);
   ref::expectMatches(field, dense, 1e-7);
+}
+
+// On a grid large enough that the padded copy is capped below the LiDAR's reach, bricks in
+// the middle read the copy unchecked and bricks at the edge check each read: both must
+// score every beam as the grid does at its endpoint (the outside value off the grid).
+TEST(ObservationModel, BeamsBeyondTheCappedPadScoreAsTheGridDoes) {
+  GridGeometry geo;
+  geo.origin_x = -10.0;
+  geo.origin_y = 4.0;
+  geo.resolution = 0.05;
+  geo.width = 3000;  // 150 m: the pad is capped near 27 m, the beams reach 60 m
+  geo.height = 3000;
+  std::mt19937 rng(21);
+  LikelihoodGrid grid;
+  grid.values = Grid2D<float>(geo);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (float& v : grid.values.cells) v = unit(rng);
+  grid.outside_value = 0.05f;
+  const PoseCellGeometry g = PoseCellGeometry::covering(geo, 0.1, std::numbers::pi / 10.0);
+  BrickField field(g);
+  std::uniform_real_distribution<float> activity(0.5f, 1.0f);
+  // Middle (unchecked), the four edges and a corner (checked).
+  for (const auto& [x0, y0] : {std::pair{748, 752}, std::pair{0, 700}, std::pair{1494, 700},
+                               std::pair{700, 0}, std::pair{700, 1495}, std::pair{1496, 1496}}) {
+    for (int t = 0; t < 3; ++t) {
+      for (int y = y0; y < y0 + 4; ++y) {
+        for (int x = x0; x < x0 + 4; ++x) field.addValue(x, y, t, activity(rng));
+      }
+    }
+  }
+  std::vector<std::tuple<int, int, int, float>> before;
+  field.forEachActive([&](int x, int y, int t, float v) { before.emplace_back(x, y, t, v); });
+  LaserScan scan;
+  scan.angle_min = -3.0871;
+  scan.angle_increment = 6.2 / 40;
+  scan.range_min = 0.1;
+  scan.range_max = 100.0;
+  scan.sensor_offset = {0.1237, -0.0317, 0.2};
+  std::uniform_real_distribution<float> range(0.5f, 60.0f);
+  for (int i = 0; i < 40; ++i) scan.ranges.push_back(range(rng));
+  constexpr double kGamma = 2.5;
+  ObservationModel model(shareGrid(grid), g);
+  ASSERT_TRUE(model.usesIntegerOffsets());
+  model.apply(scan, kGamma, 0, field);
+
+  std::vector<double> p;
+  for (const auto& [x, y, t, v] : before) {
+    const Pose2D sensor = compose(g.centerPose(x, y, t), scan.sensor_offset);
+    double s = 0.0;
+    for (std::size_t b = 0; b < scan.ranges.size(); ++b) {
+      const double r = scan.ranges[b];
+      const Pose2D e =
+          compose(sensor, {r * std::cos(scan.angle(b)), r * std::sin(scan.angle(b)), 0.0});
+      s += grid.atWorld(e.x, e.y);
+    }
+    p.push_back(s / static_cast<double>(scan.ranges.size()));
+  }
+  const double max_p = *std::max_element(p.begin(), p.end());
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    const auto& [x, y, t, v] = before[i];
+    const double expected = v * std::pow(p[i] / max_p, kGamma);
+    EXPECT_NEAR(field.value(x, y, t), expected, 2e-5 * expected) << x << " " << y << " " << t;
+  }
 }
 
 }  // namespace

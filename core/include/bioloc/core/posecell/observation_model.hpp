@@ -2,8 +2,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
+#include "bioloc/core/detail/default_init_allocator.hpp"
 #include "bioloc/core/laser_scan.hpp"
 #include "bioloc/core/likelihood_grid.hpp"
 #include "bioloc/core/posecell/detail/beam_endpoints.hpp"
@@ -52,6 +54,9 @@ class ObservationModel {
  private:
   void prepareScan(const LaserScan& scan, std::size_t max_beams);
   void ensurePadding(double reach_m);
+  void copyPadded(int pad);
+  [[nodiscard]] bool brickInsidePad(const BrickCoord& b) const;
+  [[nodiscard]] float cellSumChecked(int ix, int iy, int itheta) const;
   void buildOffsets(const BrickField& field);
   float cellSum(int ix, int iy, int itheta) const;
   // Integer path: where cell (ix, iy)'s reads start (offsets_ are relative to it).
@@ -66,9 +71,12 @@ class ObservationModel {
   // Integer path: the grid padded with its outside value, columns split by residue
   // modulo ratio_ (ratio_ planes of padded_width_ columns), so that the 8 cells of a row
   // read 8 consecutive floats per beam.
-  std::vector<float> padded_;
+  std::vector<float, detail::DefaultInitAllocator<float>>
+      padded_;  // every cell written by copyPadded
   int pad_ = -1;
+  int max_pad_ = 0;                   // the pad of the largest copy the budget allows
   int padded_width_ = 0;              // columns per residue plane
+  int padded_height_ = 0;             // rows
   std::ptrdiff_t residue_plane_ = 0;  // floats per residue plane
   // Per scan.
   std::vector<std::size_t> beams_;
@@ -76,8 +84,18 @@ class ObservationModel {
   std::vector<double> end_x_;  // beam endpoints in the robot frame, metres
   std::vector<double> end_y_;
   std::vector<std::uint8_t> layer_needed_;
-  std::vector<std::int32_t> offsets_;  // integer path: layer x beam
-  std::vector<double> grid_dx_;        // general path: layer x beam, grid cells
+  std::vector<std::int32_t> offsets_;   // integer path: layer x beam
+  std::vector<std::int32_t> offset_x_;  // integer path: layer x beam, grid cells from the centre
+  std::vector<std::int32_t> offset_y_;
+  /// Extremes of offset_x_ and offset_y_ over the needed layers (lo > hi: none).
+  struct OffsetReach {
+    std::int32_t lo_x = std::numeric_limits<std::int32_t>::max();
+    std::int32_t hi_x = std::numeric_limits<std::int32_t>::min();
+    std::int32_t lo_y = std::numeric_limits<std::int32_t>::max();
+    std::int32_t hi_y = std::numeric_limits<std::int32_t>::min();
+  };
+  OffsetReach reach_;
+  std::vector<double> grid_dx_;  // general path: layer x beam, grid cells
   std::vector<double> grid_dy_;
   std::vector<double> layer_cos_;
   std::vector<double> layer_sin_;

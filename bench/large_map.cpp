@@ -1,0 +1,252 @@
+// Setup and tracking cost on a campus-sized map (bench/large_world.hpp: 5500 x 5500 cells at
+// 0.05 m, 30 M cells): each stage that builds a localizer from a map, the whole
+// makeLocalizer of each method, and one tracking update on that map, at 1 and 2 threads
+// (the argument). A map this size must set up in well under a second, and a tracking update
+// must cost what it costs on a small map.
+//
+//   bench_large_map --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//
+// `bench_large_map --write_case=DIR` instead writes the same map and a 2000-scan tracking
+// log along its street to DIR (map.yaml, map.pgm, run.log), to time `bioloc localize` end
+// to end; see docs/PERFORMANCE.md, "Large maps: setup and tracking cost".
+
+#include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
+
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bioloc/core/distance_transform.hpp"
+#include "bioloc/core/likelihood_grid_builder.hpp"
+#include "bioloc/core/localizer_config.hpp"
+#include "bioloc/core/map_localizer.hpp"
+#include "bioloc/core/mcl/free_space_sampler.hpp"
+#include "bioloc/core/posecell/activity_init.hpp"
+#include "bioloc/core/posecell/pose_cell_network.hpp"
+#include "bioloc/frontend/carmen_writer.hpp"
+#include "bioloc/io/output_directory.hpp"
+#include "bioloc/maps/ros_map_io.hpp"
+#include "large_world.hpp"
+
+namespace {
+
+using bioloc::LocalizationMethod;
+
+// The robot's street, its step and its LiDAR.
+constexpr double kStep = 0.1;          // metres per scan
+constexpr double kRangeMax = 80.0;     // metres, an outdoor LiDAR
+constexpr int kTrackedSteps = 100;     // the benchmark drives forward this far, then back
+constexpr int kCaseScans = 2000;       // scans of the written log (10 Hz, 200 m)
+constexpr double kPriorSigmaXy = 0.3;  // the CLI's default --initial-sigma
+constexpr double kPriorSigmaTheta = 0.2;
+
+const bioloc::OccupancyGrid& largeMap() {
+  static const bioloc::OccupancyGrid map = bench::makeLargeMap();
+  return map;
+}
+
+// Scans along the street, forward then back, with the motions that lead to each.
+struct TrackedDrive {
+  std::vector<bioloc::LaserScan> scans;
+  std::vector<bioloc::Pose2D> motions;
+};
+
+const TrackedDrive& trackedDrive() {
+  static const TrackedDrive drive = [] {
+    TrackedDrive d;
+    for (int k = 1; k <= 2 * kTrackedSteps; ++k) {
+      const int at = k <= kTrackedSteps ? k : 2 * kTrackedSteps - k;
+      d.scans.push_back(bench::castScan(largeMap(), bench::streetPose(at, kStep), kRangeMax));
+      d.motions.push_back({k <= kTrackedSteps ? kStep : -kStep, 0.0, 0.0});
+    }
+    return d;
+  }();
+  return drive;
+}
+
+// The thread count of a benchmark (its first argument), for as long as it runs.
+tbb::global_control threadLimit(const benchmark::State& state) {
+  return tbb::global_control(tbb::global_control::max_allowed_parallelism,
+                             static_cast<std::size_t>(state.range(0)));
+}
+
+void setCounters(benchmark::State& state) {
+  const auto cells = static_cast<double>(largeMap().geometry().size());
+  state.counters["map_cells"] = cells;
+  state.counters["ns/cell"] = benchmark::Counter(
+      cells, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_DistanceTransform(benchmark::State& state) {
+  const auto limit = threadLimit(state);
+  for (auto _ : state) benchmark::DoNotOptimize(bioloc::distanceToOccupied(largeMap()));
+  setCounters(state);
+}
+
+void BM_LikelihoodField(benchmark::State& state) {
+  const auto limit = threadLimit(state);
+  const bioloc::LikelihoodFieldParams params = bioloc::LocalizationConfig{}.posecell.field;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(bioloc::buildLikelihoodField(largeMap(), params));
+  }
+  setCounters(state);
+}
+
+void BM_OccupancyMaxGrid(benchmark::State& state) {
+  const auto limit = threadLimit(state);
+  for (auto _ : state) benchmark::DoNotOptimize(bioloc::buildOccupancyMaxGrid(largeMap()));
+  setCounters(state);
+}
+
+void BM_FreeMask(benchmark::State& state) {
+  const auto limit = threadLimit(state);
+  for (auto _ : state) benchmark::DoNotOptimize(largeMap().freeMask());
+  setCounters(state);
+}
+
+// The pose-cell network on the field: brick lattices, the observation's padded copy, kernels.
+void BM_PoseCellNetwork(benchmark::State& state) {
+  const auto limit = threadLimit(state);
+  const bioloc::PoseCellSetup setup;
+  const bioloc::SharedLikelihoodGrid field =
+      bioloc::shareGrid(bioloc::buildLikelihoodField(largeMap(), setup.field));
+  for (auto _ : state) {
+    const bioloc::PoseCellNetwork network(field, setup.network);
+    benchmark::DoNotOptimize(&network);
+  }
+  setCounters(state);
+}
+
+void BM_PoseCellFreeCells(benchmark::State& state) {
+  const auto limit = threadLimit(state);
+  const bioloc::PoseCellSetup setup;
+  const auto geometry = bioloc::posecell::PoseCellGeometry::covering(
+      largeMap().geometry(), setup.network.cell_size_xy, setup.network.cell_size_theta);
+  const auto mask = largeMap().freeMask();
+  for (auto _ : state) benchmark::DoNotOptimize(bioloc::posecell::freeCells(geometry, mask));
+  setCounters(state);
+}
+
+void BM_MclFreeSpaceSampler(benchmark::State& state) {
+  const auto limit = threadLimit(state);
+  const auto mask = largeMap().freeMask();
+  for (auto _ : state) {
+    const bioloc::mcl::FreeSpaceSampler sampler(mask);
+    benchmark::DoNotOptimize(sampler.freeCellCount());
+  }
+  setCounters(state);
+}
+
+LocalizationMethod methodOf(const benchmark::State& state) {
+  return state.range(1) == 0 ? LocalizationMethod::PoseCell : LocalizationMethod::Mcl;
+}
+
+// What `bioloc localize` counts as setup when tracking from a prior: the localizer and its
+// Gaussian start.
+void BM_MakeLocalizer(benchmark::State& state) {
+  const auto limit = threadLimit(state);
+  const LocalizationMethod method = methodOf(state);
+  const bioloc::LocalizationConfig config;
+  for (auto _ : state) {
+    auto localizer = bioloc::makeLocalizer(method, config, largeMap());
+    localizer->initializeGaussian(bench::streetPose(0, kStep), kPriorSigmaXy, kPriorSigmaTheta);
+    benchmark::DoNotOptimize(localizer.get());
+  }
+  state.SetLabel(std::string(bioloc::methodName(method)));
+  setCounters(state);
+}
+
+// One tracking update, the robot driving up and down 10 m of street.
+void BM_TrackingUpdate(benchmark::State& state) {
+  const auto limit = threadLimit(state);
+  const LocalizationMethod method = methodOf(state);
+  const TrackedDrive& drive = trackedDrive();
+  auto localizer = bioloc::makeLocalizer(method, bioloc::LocalizationConfig{}, largeMap());
+  localizer->initializeGaussian(bench::streetPose(0, kStep), kPriorSigmaXy, kPriorSigmaTheta);
+  std::size_t k = 0;
+  // Settle the prior into a tracking packet (or particle cloud) first.
+  for (int i = 0; i < 20; ++i, k = (k + 1) % drive.scans.size()) {
+    localizer->update(drive.motions[k], drive.scans[k]);
+  }
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(localizer->update(drive.motions[k], drive.scans[k]));
+    k = (k + 1) % drive.scans.size();
+  }
+  state.SetLabel(std::string(bioloc::methodName(method)));
+}
+
+void threads(benchmark::internal::Benchmark* b) {
+  b->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
+void threadsAndMethods(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"threads", "mcl"});
+  for (const int t : {1, 2}) {
+    for (const int m : {0, 1}) b->Args({t, m});
+  }
+  b->UseRealTime();
+}
+
+BENCHMARK(BM_DistanceTransform)->Apply(threads);
+BENCHMARK(BM_LikelihoodField)->Apply(threads);
+BENCHMARK(BM_OccupancyMaxGrid)->Apply(threads);
+BENCHMARK(BM_FreeMask)->Apply(threads);
+BENCHMARK(BM_PoseCellNetwork)->Apply(threads);
+BENCHMARK(BM_PoseCellFreeCells)->Apply(threads);
+BENCHMARK(BM_MclFreeSpaceSampler)->Apply(threads);
+BENCHMARK(BM_MakeLocalizer)->Apply(threadsAndMethods)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrackingUpdate)->Apply(threadsAndMethods)->Unit(benchmark::kMicrosecond);
+
+// The end-to-end case: the map as map.yaml + map.pgm and a log of kCaseScans scans along
+// the street (ROBOTLASER1, odometry exact, 10 Hz). Start it with --initial-pose 30,125,0.
+void writeCase(const std::filesystem::path& dir) {
+  bioloc::io::OutputDirectory out(dir, {{"map.yaml", "map.pgm", "run.log"}, {}});
+  bioloc::saveRosMap(largeMap(), out.file("map.yaml"));
+  bioloc::carmen::LogWriter log(out.file("run.log"));
+  log.writeComment("bench_large_map: " + std::to_string(kCaseScans) +
+                   " scans along the street y = 125 m from x = 30 m, exact odometry");
+  for (int k = 0; k < kCaseScans; ++k) {
+    bioloc::carmen::LaserMessage m;
+    m.type = bioloc::carmen::LaserType::RobotLaser1;
+    m.robot_pose = bench::streetPose(k, kStep);
+    m.laser_pose = m.robot_pose;
+    m.scan = bench::castScan(largeMap(), m.robot_pose, kRangeMax);
+    m.scan.stamp = 0.1 * k;
+    m.stamps.ipc = m.scan.stamp;
+    m.stamps.logger = m.scan.stamp;
+    log.write(m);
+  }
+  log.close();
+  out.commit();
+  std::printf(
+      "wrote %s (map.yaml, map.pgm, run.log): bioloc localize --map %s/map.yaml "
+      "--log %s/run.log --initial-pose 30,125,0\n",
+      dir.c_str(), dir.c_str(), dir.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  constexpr const char* kWriteCase = "--write_case=";
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], kWriteCase, std::strlen(kWriteCase)) == 0) {
+      try {
+        writeCase(argv[i] + std::strlen(kWriteCase));
+        return 0;
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "bench_large_map: %s\n", e.what());
+        return 1;
+      }
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
