@@ -25,6 +25,11 @@ constexpr std::size_t kPartials = 4;
 // share of a campus-sized one. Beyond the pad, reads are bounds-checked (same values).
 constexpr double kPaddedBudgetFactor = 1.5;
 constexpr double kMinPaddedBudget = 16.0 * 1024 * 1024;
+// The copy made with the model (so that a large map pays for it in setup, not in its first
+// update) covers a reach of kInitialReach metres, within the same budget but at least
+// kMinInitialBudget cells: a longer reach grows it on the first scan that needs it.
+constexpr double kInitialReach = 30.0;
+constexpr double kMinInitialBudget = 1024.0 * 1024;
 // A pad that must grow at least doubles, so a run whose beams reach farther and farther
 // copies the grid a few times, not once per longer beam.
 constexpr int kMinPad = 64;
@@ -37,16 +42,23 @@ std::int64_t floorDiv(std::int64_t a, std::int64_t b) {
 }
 std::int64_t floorMod(std::int64_t a, std::int64_t b) { return a - b * floorDiv(a, b); }
 
-// The largest pad p with (width + 2p + ratio) (height + 2p) <= budget cells.
-int largestPad(const GridGeometry& g, int ratio) {
-  const double budget =
-      std::max(kPaddedBudgetFactor * static_cast<double>(g.size()), kMinPaddedBudget);
+// The largest pad p with (width + 2p + ratio) (height + 2p) <= the budget, which is
+// factor times the grid's cells but at least least_cells.
+int largestPad(const GridGeometry& g, int ratio, double least_cells) {
+  const double budget = std::max(kPaddedBudgetFactor * static_cast<double>(g.size()), least_cells);
   const double w = g.width + ratio;  // whole columns per residue may add up to ratio - 1
   const double h = g.height;
   // 4p^2 + 2p (w + h) + w h - budget <= 0.
   const double disc = (w + h) * (w + h) - 4.0 * (w * h - budget);
   const double p = disc > 0.0 ? (std::sqrt(disc) - (w + h)) / 4.0 : 0.0;
   return static_cast<int>(std::max(0.0, std::floor(p)));
+}
+
+// The pad that lets every read of a reach of reach_m metres stay inside the copy: whole-row
+// scoring reads up to 8 cells past the network's edge, which itself may overhang the grid
+// by one cell.
+int padFor(double reach_m, const GridGeometry& g, int ratio) {
+  return static_cast<int>(std::ceil(reach_m / g.resolution)) + 9 * ratio + 2;
 }
 
 // cells *= (sums * inv)^n over a row of 8, n by repeated squaring lane by lane (each
@@ -98,7 +110,11 @@ ObservationModel::ObservationModel(SharedLikelihoodGrid grid, const PoseCellGeom
   const bool aligned = std::abs(cells.origin_x - g.origin_x) < 1e-9 * g.resolution &&
                        std::abs(cells.origin_y - g.origin_y) < 1e-9 * g.resolution;
   ratio_ = whole && aligned ? static_cast<int>(std::lround(r)) : 0;
-  max_pad_ = ratio_ > 0 ? largestPad(g, ratio_) : 0;
+  if (ratio_ > 0) {
+    max_pad_ = largestPad(g, ratio_, kMinPaddedBudget);
+    copyPadded(std::min(
+        {max_pad_, largestPad(g, ratio_, kMinInitialBudget), padFor(kInitialReach, g, ratio_)}));
+  }
   layer_cos_.resize(static_cast<std::size_t>(cells.ntheta));
   layer_sin_.resize(static_cast<std::size_t>(cells.ntheta));
   for (int t = 0; t < cells.ntheta; ++t) {
@@ -109,11 +125,9 @@ ObservationModel::ObservationModel(SharedLikelihoodGrid grid, const PoseCellGeom
 
 void ObservationModel::ensurePadding(double reach_m) {
   if (ratio_ == 0) return;
-  const GridGeometry& g = grid_->geometry();
-  // Endpoints reach reach_m from a cell centre; whole-row scoring reads up to 8 cells past
-  // the network's edge, which itself may overhang the grid by one cell. Bricks whose reads
-  // would leave the pad are scored with bounds checks instead (brickInsidePad()).
-  const int needed = static_cast<int>(std::ceil(reach_m / g.resolution)) + 9 * ratio_ + 2;
+  // Bricks whose reads would leave the pad are scored with bounds checks instead
+  // (brickInsidePad()), so the pad never needs to exceed the budget.
+  const int needed = padFor(reach_m, grid_->geometry(), ratio_);
   if (needed <= pad_ || pad_ == max_pad_) return;
   copyPadded(std::min(max_pad_, std::max({needed, 2 * pad_, kMinPad})));
 }
