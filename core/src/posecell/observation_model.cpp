@@ -143,22 +143,33 @@ void ObservationModel::copyPadded(int pad) {
   residue_plane_ = static_cast<std::ptrdiff_t>(padded_width_) * height;
   // Column x of the padded grid goes to residue plane x % r, column x / r: the cells of a
   // network row (x = ix * r + const) then read consecutive floats. Rows are independent.
+  padded_.clear();  // a grown copy needs none of the old contents
   padded_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
   const float outside = grid_->outside_value;
   parallelFor(
       static_cast<std::size_t>(height), kPadRowGrain, [&](std::size_t begin, std::size_t end) {
         for (std::size_t y = begin; y != end; ++y) {
-          const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(y) * padded_width_;
-          for (int residue = 0; residue < r; ++residue) {
-            float* out = padded_.data() + residue * residue_plane_ + row;
-            std::fill(out, out + padded_width_, outside);
-          }
           const int iy = static_cast<int>(y) - pad;
-          if (iy < 0 || iy >= g.height) continue;
-          const float* src = grid_->values.cells.data() + static_cast<std::ptrdiff_t>(iy) * g.width;
-          for (int ix = 0; ix < g.width; ++ix) {
-            const int x = ix + pad;
-            padded_[static_cast<std::size_t>((x % r) * residue_plane_ + row + x / r)] = src[ix];
+          const bool on_grid = iy >= 0 && iy < g.height;
+          const float* src =
+              on_grid ? grid_->values.cells.data() + static_cast<std::ptrdiff_t>(iy) * g.width
+                      : nullptr;
+          for (int residue = 0; residue < r; ++residue) {
+            float* out = padded_.data() + residue * residue_plane_ +
+                         static_cast<std::ptrdiff_t>(y) * padded_width_;
+            // Plane column c holds grid column c * r + residue - pad: the grid's columns
+            // are [first, last) here, the outside value elsewhere.
+            int first = padded_width_;
+            int last = padded_width_;
+            if (on_grid) {
+              first = std::max(0, static_cast<int>(floorDiv(pad - residue + r - 1, r)));
+              last = std::min(padded_width_,
+                              static_cast<int>(floorDiv(g.width - 1 + pad - residue, r)) + 1);
+              first = std::min(first, last);
+            }
+            std::fill(out, out + first, outside);
+            for (int c = first; c < last; ++c) out[c] = src[c * r + residue - pad];
+            std::fill(out + last, out + padded_width_, outside);
           }
         }
       });
