@@ -1,8 +1,8 @@
 // Setup and tracking cost on a campus-sized map (bench/large_world.hpp: 5500 x 5500 cells at
 // 0.05 m, 30 M cells): each stage that builds a localizer from a map, the whole
-// makeLocalizer of each method, and one tracking update on that map, at 1 and 2 threads
-// (the argument). A map this size must set up in well under a second, and a tracking update
-// must cost what it costs on a small map.
+// makeLocalizer of each method, and one tracking update on that map and on a 100 x 100 m
+// crop of it, at 1 and 2 threads (the first argument). A map this size must set up in well
+// under a second, and a tracking update must cost what it costs on a small map.
 //
 //   bench_large_map --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //
@@ -50,22 +50,51 @@ const bioloc::OccupancyGrid& largeMap() {
   return map;
 }
 
+// The street's part of the large map: 100 x 100 m (4 M cells) around the tracked drive, at
+// the same world coordinates, to show that an update costs the same on either.
+const bioloc::OccupancyGrid& streetMap() {
+  static const bioloc::OccupancyGrid map = [] {
+    constexpr int kX0 = 0;
+    constexpr int kY0 = 1500;  // y = 75 m
+    constexpr int kSide = 2000;
+    const bioloc::OccupancyGrid& large = largeMap();
+    bioloc::GridGeometry g = large.geometry();
+    g.origin_x += kX0 * g.resolution;
+    g.origin_y += kY0 * g.resolution;
+    g.width = kSide;
+    g.height = kSide;
+    bioloc::OccupancyGrid crop(g);
+    for (int iy = 0; iy < kSide; ++iy) {
+      for (int ix = 0; ix < kSide; ++ix) crop.set(ix, iy, large.at(kX0 + ix, kY0 + iy));
+    }
+    return crop;
+  }();
+  return map;
+}
+
 // Scans along the street, forward then back, with the motions that lead to each.
 struct TrackedDrive {
   std::vector<bioloc::LaserScan> scans;
   std::vector<bioloc::Pose2D> motions;
 };
 
-const TrackedDrive& trackedDrive() {
-  static const TrackedDrive drive = [] {
-    TrackedDrive d;
-    for (int k = 1; k <= 2 * kTrackedSteps; ++k) {
-      const int at = k <= kTrackedSteps ? k : 2 * kTrackedSteps - k;
-      d.scans.push_back(bench::castScan(largeMap(), bench::streetPose(at, kStep), kRangeMax));
-      d.motions.push_back({k <= kTrackedSteps ? kStep : -kStep, 0.0, 0.0});
-    }
-    return d;
-  }();
+TrackedDrive driveOn(const bioloc::OccupancyGrid& map) {
+  TrackedDrive d;
+  for (int k = 1; k <= 2 * kTrackedSteps; ++k) {
+    const int at = k <= kTrackedSteps ? k : 2 * kTrackedSteps - k;
+    d.scans.push_back(bench::castScan(map, bench::streetPose(at, kStep), kRangeMax));
+    d.motions.push_back({k <= kTrackedSteps ? kStep : -kStep, 0.0, 0.0});
+  }
+  return d;
+}
+
+const TrackedDrive& largeMapDrive() {
+  static const TrackedDrive drive = driveOn(largeMap());
+  return drive;
+}
+
+const TrackedDrive& streetMapDrive() {
+  static const TrackedDrive drive = driveOn(streetMap());
   return drive;
 }
 
@@ -162,11 +191,11 @@ void BM_MakeLocalizer(benchmark::State& state) {
 }
 
 // One tracking update, the robot driving up and down 10 m of street.
-void BM_TrackingUpdate(benchmark::State& state) {
+void runTracking(benchmark::State& state, const bioloc::OccupancyGrid& map,
+                 const TrackedDrive& drive) {
   const auto limit = threadLimit(state);
   const LocalizationMethod method = methodOf(state);
-  const TrackedDrive& drive = trackedDrive();
-  auto localizer = bioloc::makeLocalizer(method, bioloc::LocalizationConfig{}, largeMap());
+  auto localizer = bioloc::makeLocalizer(method, bioloc::LocalizationConfig{}, map);
   localizer->initializeGaussian(bench::streetPose(0, kStep), kPriorSigmaXy, kPriorSigmaTheta);
   std::size_t k = 0;
   // Settle the prior into a tracking packet (or particle cloud) first.
@@ -178,6 +207,13 @@ void BM_TrackingUpdate(benchmark::State& state) {
     k = (k + 1) % drive.scans.size();
   }
   state.SetLabel(std::string(bioloc::methodName(method)));
+}
+
+void BM_TrackingUpdate(benchmark::State& state) { runTracking(state, largeMap(), largeMapDrive()); }
+
+// The same on the 100 x 100 m crop.
+void BM_TrackingUpdateStreetMap(benchmark::State& state) {
+  runTracking(state, streetMap(), streetMapDrive());
 }
 
 void threads(benchmark::internal::Benchmark* b) {
@@ -201,6 +237,7 @@ BENCHMARK(BM_PoseCellFreeCells)->Apply(threads);
 BENCHMARK(BM_MclFreeSpaceSampler)->Apply(threads);
 BENCHMARK(BM_MakeLocalizer)->Apply(threadsAndMethods)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrackingUpdate)->Apply(threadsAndMethods)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TrackingUpdateStreetMap)->Apply(threadsAndMethods)->Unit(benchmark::kMicrosecond);
 
 // The end-to-end case: the map as map.yaml + map.pgm and a log of kCaseScans scans along
 // the street (ROBOTLASER1, odometry exact, 10 Hz). Start it with --initial-pose 30,125,0.

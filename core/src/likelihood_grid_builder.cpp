@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bioloc/core/detail/default_init_allocator.hpp"
 #include "bioloc/core/detail/parallel_loops.hpp"
 #include "bioloc/core/distance_transform.hpp"
 #include "bioloc/core/error.hpp"
@@ -26,6 +27,14 @@ void requirePositive(double value, const char* name) {
     throw ConfigError(std::string("likelihood field: ") + name +
                       " must be a positive finite number of metres, got " + std::to_string(value));
   }
+}
+
+/// Sizes a grid's cells, in huge pages when the grid is large: every update reads it at
+/// scattered beam endpoints, which would otherwise miss the TLB on almost every read.
+void allocateCells(std::vector<float>& cells, std::size_t n) {
+  cells.reserve(n);  // allocated, not yet touched
+  detail::adviseHugePages(cells.data(), n * sizeof(float));
+  cells.resize(n);
 }
 
 /// The field value of a cell from its squared distance in cells: the distance as
@@ -83,7 +92,7 @@ LikelihoodGrid buildLikelihoodField(const OccupancyGrid& map, const LikelihoodFi
   LikelihoodGrid grid;
   grid.outside_value = value.far();
   grid.values.geometry = g;
-  grid.values.cells.resize(g.size());
+  allocateCells(grid.values.cells, g.size());
   const double limit = firstClampedSquare(value, params.max_distance, g.resolution);
   // Squared distances are integers: below the clamp, one table entry per integer.
   std::vector<float> table;
@@ -118,7 +127,7 @@ LikelihoodGrid buildOccupancyMaxGrid(const OccupancyGrid& map) {
 
   LikelihoodGrid grid;
   grid.values.geometry = shifted;
-  grid.values.cells.resize(shifted.size());
+  allocateCells(grid.values.cells, shifted.size());
   grid.outside_value = 0.0f;
   const Occupancy* cells = map.cells().cells.data();
   const auto width = static_cast<std::size_t>(g.width);
