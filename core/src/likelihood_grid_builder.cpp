@@ -133,25 +133,27 @@ LikelihoodGrid buildOccupancyMaxGrid(const OccupancyGrid& map) {
   const auto width = static_cast<std::size_t>(g.width);
   const auto height = static_cast<std::size_t>(g.height);
   const auto shifted_width = static_cast<std::size_t>(shifted.width);
-  // Shifted cell (jx, jy) is 1 when any of map cells (jx-1..jx, jy-1..jy) is Occupied: each
-  // output row reads the two map rows under it, so rows are independent.
-  parallelFor(
-      shifted.size() == 0 ? 0 : height + 1, kRowGrain, [&](std::size_t begin, std::size_t end) {
-        std::vector<std::uint8_t> either(width);
-        for (std::size_t jy = begin; jy != end; ++jy) {
-          for (std::size_t ix = 0; ix < width; ++ix) {
-            const bool below = jy > 0 && cells[(jy - 1) * width + ix] == Occupancy::Occupied;
-            const bool above = jy < height && cells[jy * width + ix] == Occupancy::Occupied;
-            either[ix] = below || above ? 1 : 0;
-          }
-          float* out = grid.values.cells.data() + jy * shifted_width;
-          for (std::size_t jx = 0; jx <= width; ++jx) {
-            const bool left = jx > 0 && either[jx - 1] != 0;
-            const bool right = jx < width && either[jx] != 0;
-            out[jx] = left || right ? 1.0f : 0.0f;
-          }
-        }
-      });
+  // Scatter each occupied cell into the four shifted cells whose 2x2 windows contain it:
+  // map cell (ix, iy) lies in the windows of shifted cells (ix..ix+1, iy..iy+1). A task
+  // owns a band of shifted rows and scatters the map rows that reach it, writing only its
+  // own rows, so bands are independent (and every write stores the same 1).
+  const std::size_t shifted_height = shifted.size() == 0 ? 0 : height + 1;
+  parallelFor(shifted_height, kRowGrain, [&](std::size_t begin, std::size_t end) {
+    const std::size_t first_row = begin == 0 ? 0 : begin - 1;
+    const std::size_t last_row = std::min(end, height);  // exclusive
+    for (std::size_t iy = first_row; iy < last_row; ++iy) {
+      const Occupancy* row = cells + iy * width;
+      const bool lower_in = iy >= begin;   // shifted row iy
+      const bool upper_in = iy + 1 < end;  // shifted row iy + 1
+      float* lower = grid.values.cells.data() + iy * shifted_width;
+      float* upper = lower + shifted_width;
+      for (std::size_t ix = 0; ix < width; ++ix) {
+        if (row[ix] != Occupancy::Occupied) continue;
+        if (lower_in) lower[ix] = lower[ix + 1] = 1.0f;
+        if (upper_in) upper[ix] = upper[ix + 1] = 1.0f;
+      }
+    }
+  });
   return grid;
 }
 
