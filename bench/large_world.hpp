@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <vector>
 
 #include "bioloc/core/laser_scan.hpp"
@@ -118,8 +119,8 @@ inline bioloc::LaserScan castScan(const bioloc::OccupancyGrid& map, const bioloc
                                   double range_max) {
   constexpr int kBeams = 360;
   bioloc::LaserScan scan;
-  scan.angle_min = -M_PI;
-  scan.angle_increment = 2.0 * M_PI / kBeams;
+  scan.angle_min = -std::numbers::pi;
+  scan.angle_increment = 2.0 * std::numbers::pi / kBeams;
   scan.range_min = 0.05;
   scan.range_max = range_max;
   scan.ranges.resize(kBeams);
