@@ -11,6 +11,7 @@
 
 #include "bioloc/core/error.hpp"
 #include "bioloc/frontend/sim/case_simulator.hpp"
+#include "bioloc/frontend/sim/world_builders.hpp"
 #include "command_files.hpp"
 #include "command_registry.hpp"
 #include "option_checks.hpp"
@@ -91,11 +92,14 @@ void registerSimulate(CLI::App& app, CommandRegistry& registry) {
       "            nothing: 1-3 m at duration/4 and more than 5.5 m at 3*duration/4\n"
       "            (50 s and 150 s for the default 200 s); meta.json lists the times\n"
       "Worlds: maze (15 x 12 m, corridors, pillars, a diagonal wall, two identical rooms),\n"
-      "office (20 x 10 m, rooms off a corridor). The same arguments give byte-identical files.\n"
+      "office (20 x 10 m, rooms off a corridor), hall (14 x 14 m with 4-fold rotational\n"
+      "symmetry: four identical corner rooms, broken only by a 0.4 m cue box in one room;\n"
+      "meta.json lists the cue's sightings under cue_visible).\n"
+      "The same arguments give byte-identical files.\n"
       "Example:\n"
       "  bioloc simulate --world maze --scenario kidnap --seed 1 --beams 180 --output case");
   sub->add_option("--world", o->world, "Built-in world")
-      ->check(CLI::IsMember({"maze", "office"}))
+      ->check(CLI::IsMember(sim::worldNames()))
       ->capture_default_str();
   sub->add_option("--scenario", o->scenario, "tracking | global | kidnap")
       ->check(CLI::IsMember({"tracking", "global", "kidnap"}))

@@ -91,6 +91,21 @@ TEST(CliViewCells, MappingPassRegeneratesTheBundledSimulatedLandmarks) {
   EXPECT_EQ(readBytes(dataPath("sim-maze-global/landmarks.txt")), bundled);
 }
 
+TEST(CliViewCells, MappingPassRegeneratesTheBundledHallLandmarks) {
+  TempDir tmp;
+  const CommandResult sim = runBioloc(
+      "simulate --world hall --scenario tracking --seed 18 --run-seed 2 --duration 400 --output " +
+      tmp.file("mapping-run"));
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  const CommandResult map = runBioloc("map --log " + tmp.file("mapping-run/run.log") +
+                                      " --poses truepos --output " + tmp.file("mapped"));
+  ASSERT_EQ(map.exit_code, 0) << map.output;
+  const std::string bundled = readBytes(dataPath("sim-hall-kidnap/landmarks.txt"));
+  EXPECT_EQ(readBytes(tmp.file("mapped/landmarks.txt")), bundled);
+  EXPECT_EQ(readBytes(dataPath("sim-hall-tracking/landmarks.txt")), bundled);
+  EXPECT_EQ(readBytes(dataPath("sim-hall-global/landmarks.txt")), bundled);
+}
+
 TEST(CliViewCells, MappingPassRegeneratesTheBundledFreiburgLandmarks) {
   TempDir tmp;
   const CommandResult map =

@@ -153,7 +153,9 @@ INSTANTIATE_TEST_SUITE_P(Worlds, TrajectoryOnWorld,
                                            std::pair<const char*, std::uint64_t>{"maze", 2},
                                            std::pair<const char*, std::uint64_t>{"maze", 3},
                                            std::pair<const char*, std::uint64_t>{"office", 1},
-                                           std::pair<const char*, std::uint64_t>{"office", 2}));
+                                           std::pair<const char*, std::uint64_t>{"office", 2},
+                                           std::pair<const char*, std::uint64_t>{"hall", 1},
+                                           std::pair<const char*, std::uint64_t>{"hall", 18}));
 
 TEST(TrajectoryGenerator, SameRandomStreamSamePath) {
   const Generated a = generate("maze", 4, {}, 30.0);

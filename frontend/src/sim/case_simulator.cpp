@@ -10,6 +10,7 @@
 #include "bioloc/core/error.hpp"
 #include "bioloc/frontend/carmen_writer.hpp"
 #include "bioloc/frontend/case_directory.hpp"
+#include "bioloc/frontend/sim/cue_visibility.hpp"
 #include "bioloc/frontend/sim/world_builders.hpp"
 #include "bioloc/frontend/sim/world_raster.hpp"
 #include "bioloc/frontend/tum_io.hpp"
@@ -55,7 +56,8 @@ std::string describe(const SimConfig& c) {
   return s.str();
 }
 
-CaseMeta makeMeta(const SimConfig& c, const TruePath& path) {
+// `cue_sightings` is null for a world without a cue, so that its meta.json has no such key.
+CaseMeta makeMeta(const SimConfig& c, const TruePath& path, const StampIntervals* cue_sightings) {
   CaseMeta meta;
   meta.scenario = std::string(scenarioName(c.scenario));
   if (c.scenario != Scenario::Global) {
@@ -92,6 +94,7 @@ CaseMeta makeMeta(const SimConfig& c, const TruePath& path) {
   };
   if (c.run_seed) meta.extra["run_seed"] = *c.run_seed;
   if (!path.teleports().empty()) meta.extra["kidnap_poses"] = kidnap_poses;
+  if (cue_sightings) meta.extra["cue_visible"] = cue_sightings->intervals();
   return meta;
 }
 
@@ -151,6 +154,7 @@ SimSummary simulateCase(const SimConfig& c, const fs::path& directory,
   Pose2D last_wheel = path.wheelPoseAt(0.0);
   Pose2D odom_pose;  // the latest ODOM, as logged
   Trajectory truth;
+  StampIntervals cue_sightings;
   const std::size_t scans = sampleCount(c.duration, c.lidar.rate);
   const std::size_t odoms = sampleCount(c.duration, c.odom_rate);
   double next_progress = kProgressEvery;
@@ -173,6 +177,7 @@ SimSummary simulateCase(const SimConfig& c, const fs::path& directory,
     carmen::LaserMessage laser;
     laser.type = carmen::LaserType::RobotLaser1;
     laser.scan = simulateScan(world, c.lidar, true_pose, t_scan, lidar_rng);
+    if (world.hasCue()) cue_sightings.add(t_scan, cueBeams(world, laser.scan, true_pose) > 0);
     laser.robot_pose = odom_pose;
     laser.laser_pose = logged(compose(odom_pose, c.lidar.sensor_offset));
     laser.accuracy = c.lidar.range_noise;
@@ -190,7 +195,7 @@ SimSummary simulateCase(const SimConfig& c, const fs::path& directory,
   }
   log.close();
   writeTum(out.groundTruth(), truth);
-  writeCaseMeta(out.meta(), makeMeta(c, path));
+  writeCaseMeta(out.meta(), makeMeta(c, path, world.hasCue() ? &cue_sightings : nullptr));
   staging.commit();
 
   summary.duration = c.duration;

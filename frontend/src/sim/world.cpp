@@ -122,20 +122,29 @@ bool World::isInsideWall(double x, double y) const {
   return false;
 }
 
-double World::castRay(double x, double y, double angle, double max_range) const {
-  if (isInsideWall(x, y)) return 0.0;
+void World::addCue(std::vector<Point2> polygon) {
+  addWall(std::move(polygon));
+  cue_walls_.push_back(walls_.size() - 1);
+}
+
+bool World::isCue(std::size_t wall) const {
+  return std::find(cue_walls_.begin(), cue_walls_.end(), wall) != cue_walls_.end();
+}
+
+RayHit World::castRayHit(double x, double y, double angle, double max_range) const {
+  if (isInsideWall(x, y)) return {0.0, std::nullopt};
   const Point2 origin{x, y};
   const Point2 dir{std::cos(angle), std::sin(angle)};
-  double best = max_range;
+  RayHit hit{max_range, std::nullopt};
   for (std::size_t i = 0; i < walls_.size(); ++i) {
-    if (!rayMayHitBox(origin, dir, best, wall_bounds_[i])) continue;
+    if (!rayMayHitBox(origin, dir, hit.range, wall_bounds_[i])) continue;
     const std::vector<Point2>& polygon = walls_[i];
     for (std::size_t k = 0; k < polygon.size(); ++k) {
       const auto t = raySegmentDistance(origin, dir, polygon[k], polygon[(k + 1) % polygon.size()]);
-      if (t && *t < best) best = *t;
+      if (t && *t < hit.range) hit = {*t, i};
     }
   }
-  return best;
+  return hit;
 }
 
 double World::clearance(double x, double y) const {

@@ -4,12 +4,13 @@
 
 namespace bioloc::sim {
 
-std::vector<std::string> worldNames() { return {"maze", "office"}; }
+std::vector<std::string> worldNames() { return {"maze", "office", "hall"}; }
 
 World makeWorld(std::string_view name, std::uint64_t seed) {
   if (name == "maze") return makeMazeWorld(seed);
   if (name == "office") return makeOfficeWorld(seed);
-  throw ConfigError("unknown world '" + std::string(name) + "' (expected maze or office)");
+  if (name == "hall") return makeHallWorld(seed);
+  throw ConfigError("unknown world '" + std::string(name) + "' (expected maze, office or hall)");
 }
 
 }  // namespace bioloc::sim

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,12 @@ struct Box2 {
   double y0 = 0.0;
   double x1 = 0.0;
   double y1 = 0.0;
+};
+
+/// @brief The first wall surface a ray meets.
+struct RayHit {
+  double range = 0.0;               ///< m to the surface, or max_range if none is closer
+  std::optional<std::size_t> wall;  ///< index into World::walls(), none when nothing was hit
 };
 
 /// @brief A simulated environment as exact geometry: solid convex wall polygons inside an
@@ -34,6 +42,9 @@ class World {
   /// @brief Adds a straight wall of the given thickness centred on [a, b], extended by half
   /// its thickness at both ends so that walls meeting at a point close the corner.
   void addThickSegment(const Point2& a, const Point2& b, double thickness);
+  /// @brief Adds a wall like addWall() and marks it as a cue: an object that breaks the
+  /// world's symmetry, whose sightings the simulator records (meta.json `cue_visible`).
+  void addCue(std::vector<Point2> polygon);
 
   /// @brief The world's name (e.g. "maze").
   [[nodiscard]] const std::string& name() const { return name_; }
@@ -41,6 +52,10 @@ class World {
   [[nodiscard]] const std::vector<Point2>& interior() const { return interior_; }
   /// @brief All wall polygons, counter-clockwise.
   [[nodiscard]] const std::vector<std::vector<Point2>>& walls() const { return walls_; }
+  /// @brief Whether walls()[wall] was added by addCue().
+  [[nodiscard]] bool isCue(std::size_t wall) const;
+  /// @brief Whether the world has any cue.
+  [[nodiscard]] bool hasCue() const { return !cue_walls_.empty(); }
   /// @brief Bounding box of the interior outline and all walls.
   [[nodiscard]] Box2 bounds() const;
 
@@ -54,7 +69,12 @@ class World {
   }
   /// @brief Exact distance from (x, y) along heading `angle` (radians) to the first wall
   /// surface, or max_range if there is none closer. 0 from inside a wall.
-  [[nodiscard]] double castRay(double x, double y, double angle, double max_range) const;
+  [[nodiscard]] double castRay(double x, double y, double angle, double max_range) const {
+    return castRayHit(x, y, angle, max_range).range;
+  }
+  /// @brief castRay() and the wall it stops at (none when it reaches max_range, or when
+  /// (x, y) is inside a wall).
+  [[nodiscard]] RayHit castRayHit(double x, double y, double angle, double max_range) const;
   /// @brief Distance from (x, y) to the nearest wall surface; 0 inside a wall.
   [[nodiscard]] double clearance(double x, double y) const;
 
@@ -63,6 +83,7 @@ class World {
   std::vector<Point2> interior_;
   std::vector<std::vector<Point2>> walls_;
   std::vector<Box2> wall_bounds_;  // per wall, to skip most walls per ray cheaply
+  std::vector<std::size_t> cue_walls_;
 };
 
 }  // namespace bioloc::sim

@@ -28,6 +28,18 @@ World makeMazeWorld(std::uint64_t seed);
 /// against its back wall.
 World makeOfficeWorld(std::uint64_t seed);
 
+/// @brief A symmetric hall: 14 m × 14 m with 4-fold rotational symmetry about its centre, so
+/// that a LiDAR cannot tell four rotated poses apart, but for one cue.
+///
+/// One quadrant is turned by 0°, 90°, 180° and 270°: a 4 m × 4 m corner room with a 1 m door
+/// in the wall that faces along the side and a 0.6 m × 1.2 m desk against the outer wall, a
+/// 1.5 m stub wall off the side wall and a 0.3 m square pillar 1.5–2.7 m from the centre. The
+/// seed moves the door, the desk, the stub wall and the pillar (alike in all four copies).
+/// The cue, a 0.4 m box (World::addCue) inside one room against the wall with the door, is the
+/// only asymmetric object: it is seen from that room and from just outside its door. The seed
+/// picks its room and its place beside the door.
+World makeHallWorld(std::uint64_t seed);
+
 /// @brief The names makeWorld() accepts.
 std::vector<std::string> worldNames();
 
