@@ -82,24 +82,31 @@ TEST(HallWorld, IsAFourteenMetreSquareWithOneCue) {
   EXPECT_FALSE(makeOfficeWorld(1).hasCue());
 }
 
-// Every wall but the cue turns into a wall of the hall under a quarter turn, with
-// bit-identical coordinates; the cue turns into free space.
+// Every wall but the cue turns into a wall of the hall under a quarter turn; every corner
+// lies exactly on a multiple of 0.05 m (k / 20, bit for bit), so the copies are bit-identical.
+// The cue turns into free space.
 TEST(HallWorld, WallsOtherThanTheCueComeInFourRotatedCopies) {
+  constexpr long kSideUnits = 280;
   for (const std::uint64_t seed : {1u, 2u, 7u}) {
     const World hall = makeHallWorld(seed);
-    std::set<std::array<double, 4>> boxes;
-    auto boundsOf = [](const std::vector<Point2>& w) {
-      std::array<double, 4> b{w[0].x, w[0].y, w[0].x, w[0].y};
-      for (const Point2& p : w) {
-        b = {std::min(b[0], p.x), std::min(b[1], p.y), std::max(b[2], p.x), std::max(b[3], p.y)};
-      }
-      return b;
-    };
+    std::set<std::array<long, 4>> boxes;
     for (std::size_t i = 0; i < hall.walls().size(); ++i) {
-      if (!hall.isCue(i)) boxes.insert(boundsOf(hall.walls()[i]));
+      if (hall.isCue(i)) continue;
+      const std::vector<Point2>& w = hall.walls()[i];
+      ASSERT_EQ(w.size(), 4u);
+      std::array<long, 4> b{std::lround(w[0].x * 20), std::lround(w[0].y * 20),
+                            std::lround(w[0].x * 20), std::lround(w[0].y * 20)};
+      for (const Point2& p : w) {
+        const long ux = std::lround(p.x * 20);
+        const long uy = std::lround(p.y * 20);
+        ASSERT_EQ(p.x, static_cast<double>(ux) / 20.0) << "seed " << seed;
+        ASSERT_EQ(p.y, static_cast<double>(uy) / 20.0) << "seed " << seed;
+        b = {std::min(b[0], ux), std::min(b[1], uy), std::max(b[2], ux), std::max(b[3], uy)};
+      }
+      boxes.insert(b);
     }
     for (const auto& b : boxes) {
-      const std::array<double, 4> turned{kSide - b[3], b[0], kSide - b[1], b[2]};
+      const std::array<long, 4> turned{kSideUnits - b[3], b[0], kSideUnits - b[1], b[2]};
       EXPECT_EQ(boxes.count(turned), 1u) << "seed " << seed;
     }
     const Point2 cue = centreOf(hall.walls()[cueWall(hall)]);
@@ -253,10 +260,11 @@ TEST(StampIntervals, MergesRunsOfMarkedScans) {
   EXPECT_TRUE(StampIntervals{}.intervals().empty());
 }
 
+// The hall of the bundled cases, whose route reaches the cue's room after 42.6 s.
 SimConfig hallConfig(double duration) {
   SimConfig c;
   c.world = "hall";
-  c.seed = 1;
+  c.seed = 18;
   c.duration = duration;
   c.lidar.beams = 90;
   return c;
@@ -276,7 +284,9 @@ TEST(HallCase, CueVisibleListsTheScansThatSeeTheCue) {
   ASSERT_FALSE(intervals.empty()) << "pick a run that passes the cue";
   for (std::size_t i = 0; i < intervals.size(); ++i) {
     EXPECT_LE(intervals[i][0], intervals[i][1]);
-    if (i > 0) EXPECT_GT(intervals[i][0], intervals[i - 1][1] + 0.05);
+    if (i > 0) {
+      EXPECT_GT(intervals[i][0], intervals[i - 1][1] + 0.05);
+    }
   }
   auto listed = [&intervals](double t) {
     for (const auto& iv : intervals) {
@@ -299,8 +309,8 @@ TEST(HallCase, CueVisibleListsTheScansThatSeeTheCue) {
     seen += beams > 1 ? 1 : 0;
     EXPECT_EQ(listed(p.stamp), beams > 1) << "scan at " << p.stamp << " s";
   }
-  EXPECT_GT(judged, 550u);
-  EXPECT_GT(seen, 0u);
+  EXPECT_GT(judged, 500u);  // of 601 scans
+  EXPECT_GT(seen, 100u);
 }
 
 TEST(HallCase, SameSeedGivesByteIdenticalFilesAndOtherWorldsHaveNoCueKey) {

@@ -82,7 +82,8 @@ TEST_P(PlannerOnWorld, PointsAtADistanceLieInTheirBand) {
   EXPECT_FALSE(planner.randomPointAtDistance(from, 100.0, 200.0, rng).has_value());
 }
 
-INSTANTIATE_TEST_SUITE_P(BuiltInWorlds, PlannerOnWorld, ::testing::Values("maze", "office"));
+INSTANTIATE_TEST_SUITE_P(BuiltInWorlds, PlannerOnWorld,
+                         ::testing::Values("maze", "office", "hall"));
 
 TEST(PathPlanner, OpenRoomRoutesAreNearlyStraight) {
   World w("room", {{0, 0}, {6, 0}, {6, 6}, {0, 6}});

@@ -27,7 +27,7 @@ CONVERT_KEYS = ("radish", "kidnap", "kidnap_first", "kidnap_spacing", "resolutio
 METHOD_KEYS = ("name", "method", "preset", "config")
 GRID_KEYS = ("base", "product", "one_at_a_time")
 EVALUATION_KEYS = ("tolerance", "threshold", "hold")
-WORLDS = ("maze", "office")
+WORLDS = ("maze", "office", "hall")
 SCENARIOS = ("tracking", "global", "kidnap")
 LASERS = ("auto", "FLASER", "RLASER", "ROBOTLASER1")
 
