@@ -39,6 +39,7 @@ void validate(const PoseCellSetup& setup) {
 void validate(const LocalizationConfig& config) {
   validate(config.posecell);
   validateMclParams(config.mcl);
+  validate(config.status);
 }
 
 }  // namespace bioloc

@@ -11,23 +11,24 @@
 namespace bioloc {
 namespace {
 
-std::unique_ptr<MclLocalizer> makeMcl(const MclParams& p, const OccupancyGrid& map) {
+std::unique_ptr<MclLocalizer> makeMcl(const MclParams& p, const OccupancyGrid& map,
+                                      SharedLikelihoodGrid& field) {
   validateMclParams(p);
-  SharedLikelihoodGrid field =
-      shareGrid(buildLikelihoodField(map, {p.sigma_hit, p.likelihood_max_dist}));
-  return std::make_unique<MclLocalizer>(std::move(field), map.freeMask(), p);
+  field = shareGrid(buildLikelihoodField(map, {p.sigma_hit, p.likelihood_max_dist}));
+  return std::make_unique<MclLocalizer>(field, map.freeMask(), p);
 }
 
-std::unique_ptr<PoseCellLocalizer> makePoseCells(const PoseCellSetup& p, const OccupancyGrid& map) {
+std::unique_ptr<PoseCellLocalizer> makePoseCells(const PoseCellSetup& p, const OccupancyGrid& map,
+                                                 SharedLikelihoodGrid& field) {
   validate(p);
   // The refinement always reads the smooth field; the observation reads it too unless
   // the paper's occupancy 2x2-max grid is asked for. One grid, shared, in the default.
-  SharedLikelihoodGrid field = shareGrid(buildLikelihoodField(map, p.field));
+  field = shareGrid(buildLikelihoodField(map, p.field));
   SharedLikelihoodGrid observation = p.observation == PoseCellObservation::OccupancyMax
                                          ? shareGrid(buildOccupancyMaxGrid(map))
                                          : field;
-  return std::make_unique<PoseCellLocalizer>(std::move(observation), std::move(field),
-                                             map.freeMask(), p.network);
+  return std::make_unique<PoseCellLocalizer>(std::move(observation), field, map.freeMask(),
+                                             p.network);
 }
 
 }  // namespace
@@ -47,18 +48,22 @@ std::string_view methodName(LocalizationMethod method) {
 
 MapLocalizer::MapLocalizer(LocalizationMethod method, const LocalizationConfig& config,
                            const OccupancyGrid& map)
-    : method_(method) {
+    : method_(method), fit_beams_(config.status.fit_beams), monitor_(config.status) {
+  validate(config.status);
+  SharedLikelihoodGrid field;
   if (method == LocalizationMethod::Mcl) {
-    auto engine = makeMcl(config.mcl, map);
+    auto engine = makeMcl(config.mcl, map, field);
     mcl_ = engine.get();
     engine_ = std::move(engine);
     gate_ = config.mcl.gate;
   } else {
-    auto engine = makePoseCells(config.posecell, map);
+    auto engine = makePoseCells(config.posecell, map, field);
     posecell_ = engine.get();
     engine_ = std::move(engine);
     gate_ = config.posecell.gate;
   }
+  fit_scorer_ = posecell::ScanRefiner(std::move(field));
+  last_ = engine_->estimate();
 }
 
 MapLocalizer::~MapLocalizer() = default;
@@ -66,19 +71,39 @@ MapLocalizer::~MapLocalizer() = default;
 void MapLocalizer::initializeGlobal() {
   engine_->initializeGlobal();
   initialized_ = true;
+  monitor_.restart();
+  last_ = unsettledEstimate();
 }
 
 void MapLocalizer::initializeGaussian(const Pose2D& mean, double sigma_xy, double sigma_theta) {
   engine_->initializeGaussian(mean, sigma_xy, sigma_theta);
   initialized_ = true;
+  monitor_.startTracking(mean);
+  last_ = engine_->estimate();
+  last_.status = LocalizationStatus::Tracking;
 }
 
 PoseEstimate MapLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
-  initialized_ = true;  // the engines start globally on their own
-  return engine_->update(motion, scan);
+  if (!initialized_) initializeGlobal();  // the engines would start globally on their own
+  PoseEstimate estimate = engine_->update(motion, scan);
+  if (engine_->reinitializations() != reinitializations_seen_) {
+    reinitializations_seen_ = engine_->reinitializations();
+    monitor_.restart();
+  }
+  const double fit = fit_scorer_.refine(estimate.pose, scan, fit_beams_, 0, 0.0, 0.0).start_score;
+  monitor_.assess(estimate, motion, fit);
+  last_ = estimate;
+  return estimate;
 }
 
-PoseEstimate MapLocalizer::estimate() const { return engine_->estimate(); }
+PoseEstimate MapLocalizer::unsettledEstimate() const {
+  PoseEstimate estimate = engine_->estimate();
+  estimate.status = LocalizationStatus::Initializing;
+  estimate.hypotheses.clear();
+  return estimate;
+}
+
+PoseEstimate MapLocalizer::estimate() const { return last_; }
 
 std::size_t MapLocalizer::reinitializations() const { return engine_->reinitializations(); }
 

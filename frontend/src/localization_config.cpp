@@ -113,6 +113,22 @@ void forEachMclField(MclParams& p, Visit&& visit) {
   visit("seed", p.seed);
 }
 
+template <typename Visit>
+void forEachStatusField(StatusParams& p, Visit&& visit) {
+  visit("min_share", p.min_share);
+  visit("merge_distance", p.merge_distance);
+  visit("merge_angle", p.merge_angle);
+  visit("top_k", p.top_k);
+  visit("fit_drop_ratio", p.fit_drop_ratio);
+  visit("min_fit", p.min_fit);
+  visit("lost_after", p.lost_after);
+  visit("confirm_after", p.confirm_after);
+  visit("jump_distance", p.jump_distance);
+  visit("jump_angle", p.jump_angle);
+  visit("baseline_rate", p.baseline_rate);
+  visit("fit_beams", p.fit_beams);
+}
+
 struct EnumName {
   int value;
   const char* name;
@@ -296,6 +312,8 @@ void readSection(const std::string& file, const std::string& section, const YAML
     forEachPoseCellField(config.posecell, reader);
   } else if (section == "viewcells") {
     forEachViewCellField(config.posecell.viewcells, reader);
+  } else if (section == "status") {
+    forEachStatusField(config.status, reader);
   } else {
     forEachMclField(config.mcl, reader);
   }
@@ -321,9 +339,11 @@ void applyConfigYaml(const std::filesystem::path& path, LocalizationConfig& conf
     const std::size_t line = lineOf(kv.first);
     if (!kv.first.IsScalar()) throw InputError(file, line, "a section name must be plain text");
     const std::string section = kv.first.as<std::string>();
-    if (section != "posecell" && section != "viewcells" && section != "mcl") {
-      throw InputError(file, line,
-                       "unknown section '" + section + "' (expected posecell, viewcells or mcl)");
+    if (section != "posecell" && section != "viewcells" && section != "mcl" &&
+        section != "status") {
+      throw InputError(
+          file, line,
+          "unknown section '" + section + "' (expected posecell, viewcells, mcl or status)");
     }
     if (!kv.second.IsMap() && !kv.second.IsNull()) {
       throw InputError(file, line, "section " + section + " must be a map of parameters");
@@ -355,6 +375,8 @@ std::string configToYaml(const LocalizationConfig& config) {
   forEachViewCellField(copy.posecell.viewcells, writer);
   out << "mcl:\n";
   forEachMclField(copy.mcl, writer);
+  out << "status:\n";
+  forEachStatusField(copy.status, writer);
   return out.str();
 }
 

@@ -37,6 +37,7 @@ void checkRunOptions(const LocalizationRunOptions& options) {
   } else {
     validate(options.config.posecell);
   }
+  validate(options.config.status);
   if (options.initial_pose) {
     checkGaussianPrior(*options.initial_pose, options.initial_sigma[0], options.initial_sigma[1]);
   }
@@ -57,6 +58,10 @@ const StampedPose& LocalizationRunLoop::feed(const Pose2D& odometry, const Laser
   if (result_.trajectory.empty()) first_stamp_ = scan.stamp;
   const std::size_t updates_before = driver_.updates();
   result_.trajectory.push_back(driver_.processScan(odometry, scan));
+  if (options_.keep_estimates) {
+    result_.estimates.push_back(driver_.lastEstimate());
+    result_.estimates.back().pose = result_.trajectory.back().pose;
+  }
   const PoseCellLocalizer* posecell = localizer_->poseCells();
   if (posecell != nullptr && driver_.updates() != updates_before) {
     const auto& injected = posecell->lastInjections();

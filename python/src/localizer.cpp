@@ -91,10 +91,28 @@ void registerLocalizer(py::module_& m) {
           "3x3 numpy covariance of (x, y, yaw), m² and rad².")
       .def_readonly("confidence", &PoseEstimate::confidence,
                     "Share of the belief supporting this pose, in [0, 1].")
+      .def_property_readonly(
+          "status", [](const PoseEstimate& e) { return std::string(statusName(e.status)); },
+          "'initializing', 'tracking', 'ambiguous' or 'lost' (docs/CONFIDENCE.md).")
+      .def_readonly("hypothesis_count", &PoseEstimate::hypothesis_count,
+                    "Distinct poses holding a real share of the belief.")
+      .def_property_readonly(
+          "hypotheses",
+          [](const PoseEstimate& e) {
+            py::list out;
+            for (const Hypothesis& h : e.hypotheses) {
+              out.append(py::make_tuple(h.pose.x, h.pose.y, h.pose.theta, h.weight));
+            }
+            return out;
+          },
+          "The heaviest distinct poses, heaviest first: [(x, y, yaw, weight), ...].")
+      .def_readonly("fit", &PoseEstimate::fit,
+                    "The scan's fit to the map at pose: mean likelihood-field value, 0..1.")
       .def("__repr__", [](const PoseEstimate& e) {
         return "<bioloc.Estimate pose=(" + std::to_string(e.pose.x) + ", " +
                std::to_string(e.pose.y) + ", " + std::to_string(e.pose.theta) +
-               ") confidence=" + std::to_string(e.confidence) + ">";
+               ") confidence=" + std::to_string(e.confidence) +
+               " status=" + std::string(statusName(e.status)) + ">";
       });
 
   py::class_<PyLocalizer>(

@@ -326,7 +326,7 @@ void MclLocalizer::computeEstimate() const {
 
 PoseEstimate MclLocalizer::estimate() const {
   if (!initialized()) {
-    return PoseEstimate{Pose2D{}, Eigen::Matrix3d::Identity(), 0.0};
+    return PoseEstimate{};
   }
   if (estimate_stale_) {
     computeEstimate();

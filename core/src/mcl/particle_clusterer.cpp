@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "bioloc/core/detail/weighted_pose_moments.hpp"
 #include "bioloc/core/mcl/kld_sampling.hpp"
 
 namespace bioloc::mcl {
@@ -22,6 +21,8 @@ ParticleClusterer::ParticleClusterer(std::size_t capacity) {
   parent_.reserve(capacity);
   particle_bin_.reserve(capacity);
   root_weight_.reserve(capacity);
+  ranking_.reserve(capacity);
+  moments_.reserve(HypothesisList::kCapacity);
 }
 
 std::uint32_t ParticleClusterer::findRoot(std::uint32_t bin) {
@@ -51,18 +52,29 @@ PoseEstimate ParticleClusterer::heaviestCluster(std::span<const Pose2D> poses,
   double total = sumOf(weights);
   const bool uniform = !(total > 0.0);
   if (uniform) total = static_cast<double>(n);
-  const std::uint32_t best = heaviestRoot(weights, uniform);
+  weighRoots(weights, uniform);
+  ranking_.rank(root_weight_, HypothesisList::kCapacity,
+                [&](std::size_t b) { return parent_[b] == b; });
+  const std::span<const std::uint32_t> kept = ranking_.kept();
   const auto weightOf = [&](std::size_t i) { return uniform ? 1.0 : weights[i]; };
-  detail::WeightedPoseMoments moments;
+  moments_.assign(kept.size(), detail::WeightedPoseMoments{});
+  std::vector<detail::WeightedPoseMoments>& moments = moments_;
   for (std::size_t i = 0; i < n; ++i) {
-    if (parent_[particle_bin_[i]] == best) moments.add(poses[i], weightOf(i));
+    const std::int32_t r = ranking_.rankOf(parent_[particle_bin_[i]]);
+    if (r >= 0) moments[static_cast<std::size_t>(r)].add(poses[i], weightOf(i));
   }
-  result.pose = moments.mean();
+  for (detail::WeightedPoseMoments& cluster : moments) (void)cluster.mean();
   for (std::size_t i = 0; i < n; ++i) {
-    if (parent_[particle_bin_[i]] == best) moments.addDeviation(poses[i], weightOf(i));
+    const std::int32_t r = ranking_.rankOf(parent_[particle_bin_[i]]);
+    if (r >= 0) moments[static_cast<std::size_t>(r)].addDeviation(poses[i], weightOf(i));
   }
-  result.covariance = moments.covariance();
-  result.confidence = root_weight_[best] / total;
+  for (std::size_t r = 0; r < kept.size(); ++r) {
+    result.hypotheses.push_back(
+        {moments[r].mean(), moments[r].covariance(), root_weight_[kept[r]] / total});
+  }
+  result.pose = result.hypotheses.front().pose;
+  result.covariance = result.hypotheses.front().covariance;
+  result.confidence = result.hypotheses.front().weight;
   return result;
 }
 
@@ -118,25 +130,16 @@ void ParticleClusterer::joinNeighbouringBins() {
   }
 }
 
-// Each cluster's weight (each particle counting 1 when `uniform`), and the heaviest: the
-// first met on ties.
-std::uint32_t ParticleClusterer::heaviestRoot(std::span<const double> weights, bool uniform) {
+// Each cluster's weight (each particle counting 1 when `uniform`), at its root.
+void ParticleClusterer::weighRoots(std::span<const double> weights, bool uniform) {
   const std::size_t n = particle_bin_.size();
   root_weight_.assign(bin_keys_.size(), 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     root_weight_[parent_[particle_bin_[i]]] += uniform ? 1.0 : weights[i];
   }
-  std::uint32_t best = 0;
   for (std::size_t b = 0; b < bin_keys_.size(); ++b) {
-    if (parent_[b] != b) {
-      continue;
-    }
-    ++cluster_count_;
-    if (root_weight_[b] > root_weight_[best]) {
-      best = static_cast<std::uint32_t>(b);
-    }
+    if (parent_[b] == b) ++cluster_count_;
   }
-  return best;
 }
 
 }  // namespace bioloc::mcl

@@ -4,8 +4,6 @@
 #include <array>
 #include <cmath>
 
-#include "bioloc/core/detail/weighted_pose_moments.hpp"
-
 namespace bioloc::posecell {
 namespace {
 
@@ -71,9 +69,9 @@ PacketEstimate PacketEstimator::estimate(const BrickField& field, float threshol
   markMembers(field, threshold_fraction * field.maxValue());
   if (members_.empty()) return out;
   joinNeighbours(field);
-  const std::int32_t best = labelComponents(field);
+  labelComponents(field);
   cacheHeadings(field.geometry());
-  summarize(field, best, out);
+  summarize(field, out);
   return out;
 }
 
@@ -135,7 +133,7 @@ void PacketEstimator::joinNeighbours(const BrickField& field) {
 
 // Flattens the sets: the root is the lowest index, so in ascending order parent[parent[m]]
 // is already final. Components are numbered in order of their root and weighed.
-std::int32_t PacketEstimator::labelComponents(const BrickField& field) {
+void PacketEstimator::labelComponents(const BrickField& field) {
   mass_.clear();
   for (const std::int32_t m : members_) {
     const auto um = static_cast<std::size_t>(m);
@@ -148,7 +146,6 @@ std::int32_t PacketEstimator::labelComponents(const BrickField& field) {
     mass_[static_cast<std::size_t>(component_[um])] +=
         field.data(um / kBrickCells)[m % kBrickCells];
   }
-  return static_cast<std::int32_t>(std::max_element(mass_.begin(), mass_.end()) - mass_.begin());
 }
 
 void PacketEstimator::cacheHeadings(const PoseCellGeometry& g) {
@@ -163,8 +160,9 @@ void PacketEstimator::cacheHeadings(const PoseCellGeometry& g) {
   }
 }
 
-// The packet's weighted centroid (circular mean in theta) and covariance about it.
-void PacketEstimator::summarize(const BrickField& field, std::int32_t best, PacketEstimate& out) {
+// Each kept packet's weighted centroid (circular mean in theta) and covariance about it,
+// in one pass over the members per moment.
+void PacketEstimator::summarize(const BrickField& field, PacketEstimate& out) {
   const PoseCellGeometry& g = field.geometry();
   BrickCoordCache coordOf(field);
   struct Cell {
@@ -180,27 +178,43 @@ void PacketEstimator::summarize(const BrickField& field, std::int32_t best, Pack
                 static_cast<double>(field.data(brick)[local]),
                 static_cast<std::size_t>(b.btheta * kE + (local >> (2 * kBrickShift)))};
   };
-  detail::WeightedPoseMoments moments;
+  ranking_.rank(mass_, HypothesisList::kCapacity, [](std::size_t) { return true; });
+  moments_.assign(ranking_.kept().size(), detail::WeightedPoseMoments{});
+  std::vector<detail::WeightedPoseMoments>& moments = moments_;
+  const auto rankOf = [&](std::int32_t m) {
+    return ranking_.rankOf(static_cast<std::size_t>(component_[static_cast<std::size_t>(m)]));
+  };
   for (const std::int32_t m : members_) {
-    if (component_[static_cast<std::size_t>(m)] != best) continue;
+    const std::int32_t r = rankOf(m);
+    if (r < 0) continue;
     const Cell c = cellOf(m);
-    moments.add(c.x, c.y, cos_[c.t], sin_[c.t], c.w);
-    ++out.packet_cells;
+    moments[static_cast<std::size_t>(r)].add(c.x, c.y, cos_[c.t], sin_[c.t], c.w);
+    if (r == 0) ++out.packet_cells;
   }
-  out.pose = moments.mean();
+  for (detail::WeightedPoseMoments& packet : moments) (void)packet.mean();
   for (const std::int32_t m : members_) {
-    if (component_[static_cast<std::size_t>(m)] != best) continue;
+    const std::int32_t r = rankOf(m);
+    if (r < 0) continue;
     const Cell c = cellOf(m);
-    moments.addDeviation({c.x, c.y, heading_[c.t]}, c.w);
+    moments[static_cast<std::size_t>(r)].addDeviation({c.x, c.y, heading_[c.t]}, c.w);
   }
-  Eigen::Matrix3d cov = moments.covariance();
-  // One cell's own spread (k² / 12), so that a single-cell packet is not certain.
-  cov(0, 0) += g.cell_size_xy * g.cell_size_xy / 12.0;
-  cov(1, 1) += g.cell_size_xy * g.cell_size_xy / 12.0;
-  cov(2, 2) += g.cell_size_theta * g.cell_size_theta / 12.0;
-  out.covariance = cov;
   const double total = field.sum();
-  out.confidence = total > 0.0 ? std::min(1.0, moments.totalWeight() / total) : 0.0;
+  // One cell's own spread (k² / 12), so that a single-cell packet is not certain.
+  const Eigen::Vector3d cell_variance(g.cell_size_xy * g.cell_size_xy / 12.0,
+                                      g.cell_size_xy * g.cell_size_xy / 12.0,
+                                      g.cell_size_theta * g.cell_size_theta / 12.0);
+  out.heaviest.clear();
+  for (detail::WeightedPoseMoments& packet : moments) {
+    Hypothesis h;
+    h.pose = packet.mean();
+    h.covariance = packet.covariance();
+    h.covariance.diagonal() += cell_variance;
+    h.weight = total > 0.0 ? std::min(1.0, packet.totalWeight() / total) : 0.0;
+    out.heaviest.push_back(h);
+  }
+  out.pose = out.heaviest.front().pose;
+  out.covariance = out.heaviest.front().covariance;
+  out.confidence = out.heaviest.front().weight;
   out.packets = mass_.size();
   out.valid = true;
 }

@@ -63,6 +63,7 @@ void PoseCellLocalizer::adoptPacket(const posecell::PacketEstimate& packet) {
   raw_.pose = packet.pose;
   raw_.covariance = packet.covariance;
   raw_.confidence = packet.confidence;
+  raw_.hypotheses = packet.heaviest;
   output_ = raw_;
   refinement_ = posecell::RefinementResult{};
   refinement_.pose = raw_.pose;
@@ -87,7 +88,10 @@ PoseEstimate PoseCellLocalizer::update(const Pose2D& motion, const LaserScan& sc
     const auto start = std::chrono::steady_clock::now();
     refinement_ = refiner_.refine(raw_.pose, scan, p.max_beams, p.refinement_iterations,
                                   p.refinement_gate_xy, p.refinement_gate_theta);
-    if (refinement_.accepted) output_.pose = refinement_.pose;
+    if (refinement_.accepted) {
+      output_.pose = refinement_.pose;
+      if (!output_.hypotheses.empty()) output_.hypotheses.front().pose = refinement_.pose;
+    }
     fit_ = refinement_.accepted ? refinement_.final_score : refinement_.start_score;
     timings_.refinement_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

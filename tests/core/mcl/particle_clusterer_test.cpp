@@ -80,6 +80,46 @@ TEST(ParticleClusterer, PicksTheHeaviestClusterAndItsWeightedStatistics) {
   EXPECT_LT(e.covariance(2, 2), 0.25 * 0.25);  // wrapped deviations, not ±π jumps
 }
 
+TEST(ParticleClusterer, ListsEveryClusterHeaviestFirstWithItsOwnStatistics) {
+  WeightedSet s;
+  addGroup(s, {1.0, 1.0, 0.5}, 0.4, 0.3, 300, 0.35, 1);
+  addGroup(s, {6.0, 4.0, std::numbers::pi}, 0.3, 0.25, 150, 0.45, 2);
+  addGroup(s, {3.0, 7.0, -1.0}, 0.3, 0.2, 100, 0.2, 3);
+  ParticleClusterer clusterer(1000);
+  const PoseEstimate e = clusterer.heaviestCluster(s.poses, s.weights);
+  ASSERT_EQ(e.hypotheses.size(), 3u);
+  const std::size_t begin[3] = {300, 0, 450};
+  const std::size_t end[3] = {450, 300, 550};
+  const double share[3] = {0.45, 0.35, 0.2};
+  for (std::size_t r = 0; r < 3; ++r) {
+    const PoseEstimate ref = referenceStats(s, begin[r], end[r]);
+    EXPECT_NEAR(e.hypotheses[r].pose.x, ref.pose.x, 1e-12) << "rank " << r;
+    EXPECT_NEAR(e.hypotheses[r].pose.y, ref.pose.y, 1e-12) << "rank " << r;
+    EXPECT_NEAR(normalizeAngle(e.hypotheses[r].pose.theta - ref.pose.theta), 0.0, 1e-12);
+    EXPECT_NEAR(e.hypotheses[r].weight, share[r], 1e-12) << "rank " << r;
+    EXPECT_TRUE(e.hypotheses[r].covariance.isApprox(ref.covariance, 1e-10)) << "rank " << r;
+  }
+  // The estimate itself is the heaviest hypothesis.
+  EXPECT_EQ(e.pose.x, e.hypotheses[0].pose.x);
+  EXPECT_EQ(e.confidence, e.hypotheses[0].weight);
+}
+
+TEST(ParticleClusterer, ListsAtMostTheReportedNumberOfClusters) {
+  WeightedSet s;
+  for (std::size_t k = 0; k < HypothesisList::kCapacity + 4; ++k) {
+    addGroup(s, {2.0 * static_cast<double>(k), 0.0, 0.0}, 0.1, 0.1, 10,
+             1.0 + static_cast<double>(k), static_cast<unsigned>(k + 10));
+  }
+  ParticleClusterer clusterer(1000);
+  const PoseEstimate e = clusterer.heaviestCluster(s.poses, s.weights);
+  EXPECT_EQ(clusterer.clusterCount(), HypothesisList::kCapacity + 4);
+  ASSERT_EQ(e.hypotheses.size(), HypothesisList::kCapacity);
+  for (std::size_t r = 1; r < e.hypotheses.size(); ++r) {
+    EXPECT_GT(e.hypotheses[r - 1].weight, e.hypotheses[r].weight);
+  }
+  EXPECT_GT(e.hypotheses.back().pose.x, 7.0);  // the light groups near x = 0 are dropped
+}
+
 TEST(ParticleClusterer, DiagonalNeighboursChainButAGapSeparates) {
   // Bins (0,0), (1,1), (2,2) touch diagonally: one cluster. (4,4) is two bins away.
   WeightedSet s;

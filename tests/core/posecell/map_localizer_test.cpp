@@ -50,11 +50,11 @@ struct Step {
   LaserScan scan;
 };
 
-// A short drive along the room's long axis, with its scans.
+// A short drive along the room's long axis, below the pillar, with its scans.
 std::vector<Step> drive() {
   std::mt19937 rng(7);
   std::vector<Step> steps;
-  Pose2D pose{2.0, 1.5, 0.0};
+  Pose2D pose{2.0, 1.0, 0.0};
   const Pose2D motion{0.05, 0.0, 0.01};
   for (int i = 0; i < 10; ++i) {
     pose = compose(pose, motion);
@@ -88,7 +88,7 @@ TEST_P(MapLocalizerTest, UpdateBeforeInitializationStartsGlobally) {
 
 TEST_P(MapLocalizerTest, UpdateReturnsTheEstimate) {
   auto localizer = makeLocalizer(GetParam(), smallConfig(), roomMap());
-  localizer->initializeGaussian({2.0, 1.5, 0.0}, 0.2, 0.1);
+  localizer->initializeGaussian({2.0, 1.0, 0.0}, 0.2, 0.1);
   for (const Step& s : drive()) {
     const PoseEstimate returned = localizer->update(s.motion, s.scan);
     expectSameEstimate(returned, localizer->estimate());
@@ -102,12 +102,12 @@ TEST_P(MapLocalizerTest, OutlivesTheMapItWasBuiltOn) {
     const OccupancyGrid map = roomMap();  // gone before the first update: nothing may dangle
     localizer = makeLocalizer(GetParam(), smallConfig(), map);
   }
-  localizer->initializeGaussian({2.0, 1.5, 0.0}, 0.2, 0.1);
+  localizer->initializeGaussian({2.0, 1.0, 0.0}, 0.2, 0.1);
   PoseEstimate last;
   for (const Step& s : drive()) last = localizer->update(s.motion, s.scan);
-  // The drive ends near (2.5, 1.5): a localizer reading freed grids would not track it.
+  // The drive ends near (2.5, 1.0): a localizer reading freed grids would not track it.
   EXPECT_NEAR(last.pose.x, 2.5, 0.2);
-  EXPECT_NEAR(last.pose.y, 1.5, 0.2);
+  EXPECT_NEAR(last.pose.y, 1.0, 0.2);
 }
 
 TEST_P(MapLocalizerTest, GateAndEngineFollowTheMethod) {
@@ -141,6 +141,54 @@ TEST_P(MapLocalizerTest, RefusesAMapWithoutFreeSpace) {
   EXPECT_THROW(makeLocalizer(GetParam(), smallConfig(), unknown), ConfigError);
 }
 
+TEST_P(MapLocalizerTest, TracksAKnownStartAndNoticesAKidnap) {
+  auto localizer = makeLocalizer(GetParam(), smallConfig(), roomMap());
+  localizer->initializeGaussian({2.0, 1.0, 0.0}, 0.2, 0.1);
+  EXPECT_EQ(localizer->estimate().status, LocalizationStatus::Tracking);
+  for (const Step& s : drive()) {
+    const PoseEstimate e = localizer->update(s.motion, s.scan);
+    EXPECT_EQ(e.status, LocalizationStatus::Tracking);
+    EXPECT_EQ(e.hypothesis_count, 1u);
+    EXPECT_GT(e.fit, 0.5);
+    ASSERT_FALSE(e.hypotheses.empty());
+    EXPECT_EQ(e.hypotheses.front().pose.x, e.pose.x);
+  }
+  // Carried to the other end of the room without odometry: the scans stop fitting where
+  // the belief is, and within lost_after updates it must say so.
+  std::mt19937 rng(11);
+  const Pose2D elsewhere{6.5, 1.0, 2.0};
+  const StatusParams rules;
+  bool noticed = false;
+  for (std::size_t i = 0; i < rules.lost_after && !noticed; ++i) {
+    const PoseEstimate e = localizer->update({}, simulateScan(room(), elsewhere, 180, 0.01, rng));
+    noticed = e.status != LocalizationStatus::Tracking;
+  }
+  EXPECT_TRUE(noticed);
+}
+
+TEST_P(MapLocalizerTest, AGlobalStartSaysInitializingUntilItSettles) {
+  auto localizer = makeLocalizer(GetParam(), smallConfig(), roomMap());
+  localizer->initializeGlobal();
+  EXPECT_EQ(localizer->estimate().status, LocalizationStatus::Initializing);
+  const std::vector<Step> steps = drive();
+  const PoseEstimate first = localizer->update(steps[0].motion, steps[0].scan);
+  EXPECT_NE(first.status, LocalizationStatus::Tracking) << "one scan confirms nothing";
+  PoseEstimate last;
+  for (std::size_t i = 1; i < steps.size(); ++i)
+    last = localizer->update(steps[i].motion, steps[i].scan);
+  if (GetParam() == LocalizationMethod::PoseCell) {
+    // The pose cells settle on the first scan in this asymmetric room.
+    EXPECT_EQ(last.status, LocalizationStatus::Tracking);
+    EXPECT_NEAR(last.pose.x, 2.5, 0.2);
+  } else {
+    // 1000 particles over the room: wherever they are, the status must not claim a pose
+    // that does not fit.
+    if (last.status == LocalizationStatus::Tracking) {
+      EXPECT_NEAR(last.pose.x, 2.5, 0.3);
+    }
+  }
+}
+
 std::string testName(const testing::TestParamInfo<LocalizationMethod>& param) {
   return param.param == LocalizationMethod::PoseCell ? "PoseCell" : "Mcl";
 }
@@ -161,7 +209,7 @@ TEST(MapLocalizerPaperPreset, ReadsTheOccupancyMaxGrid) {
   LocalizationConfig c = localizationPreset("paper");
   c.posecell.network.init_samples = 500;
   auto localizer = makeLocalizer(LocalizationMethod::PoseCell, c, roomMap());
-  localizer->initializeGaussian({2.0, 1.5, 0.0}, 0.2, 0.1);
+  localizer->initializeGaussian({2.0, 1.0, 0.0}, 0.2, 0.1);
   PoseEstimate last;
   for (const Step& s : drive()) last = localizer->update(s.motion, s.scan);
   EXPECT_NEAR(last.pose.x, 2.5, 0.3);

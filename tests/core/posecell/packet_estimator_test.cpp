@@ -51,6 +51,33 @@ TEST(PacketEstimator, PicksTheHeavierOfTwoPackets) {
   EXPECT_NEAR(e.confidence, heavy / (light + heavy), 1e-6);
 }
 
+TEST(PacketEstimator, ListsTheCompetingPacketsHeaviestFirst) {
+  const PoseCellGeometry g = wideGeometry();
+  BrickField field(g);
+  blob(field, 10, 10, 5, 1.0, 2, 0.8);
+  blob(field, 35, 25, 20, 0.8, 4, 1.5);
+  blob(field, 40, 5, 30, 0.5, 1, 0.8);  // the lightest
+  PacketEstimator estimator;
+  const PacketEstimate e = estimator.estimate(field, 0.0f);
+  ASSERT_TRUE(e.valid);
+  ASSERT_EQ(e.heaviest.size(), 3u);
+  EXPECT_NEAR(e.heaviest[0].pose.x, g.centerX(35), 1e-6);
+  EXPECT_NEAR(e.heaviest[1].pose.x, g.centerX(10), 1e-6);
+  EXPECT_NEAR(e.heaviest[1].pose.y, g.centerY(10), 1e-6);
+  EXPECT_NEAR(e.heaviest[1].pose.theta, g.centerTheta(5), 1e-6);
+  EXPECT_NEAR(e.heaviest[2].pose.x, g.centerX(40), 1e-6);
+  double mass[3] = {0.0, 0.0, 0.0};
+  field.forEachActive(
+      [&](int x, int y, int, float v) { mass[x < 20 ? 1 : (y < 12 ? 2 : 0)] += v; });
+  const double total = mass[0] + mass[1] + mass[2];
+  for (int r = 0; r < 3; ++r)
+    EXPECT_NEAR(e.heaviest[static_cast<std::size_t>(r)].weight, mass[r] / total, 1e-6);
+  EXPECT_EQ(e.confidence, e.heaviest[0].weight);
+  EXPECT_EQ(e.covariance, e.heaviest[0].covariance);
+  // The light, tight packet is narrower than the wide one.
+  EXPECT_LT(e.heaviest[1].covariance(0, 0), e.heaviest[0].covariance(0, 0));
+}
+
 TEST(PacketEstimator, ThetaWrapsAcrossZeroWithACircularMean) {
   const PoseCellGeometry g = wideGeometry();
   BrickField field(g);

@@ -5,7 +5,9 @@
 #include <cstddef>
 #include <string>
 
+#include "bioloc/core/hypothesis.hpp"
 #include "bioloc/core/laser_scan.hpp"
+#include "bioloc/core/localization_status.hpp"
 #include "bioloc/core/pose2d.hpp"
 
 namespace bioloc {
@@ -17,6 +19,18 @@ struct PoseEstimate {
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
   /// Share of the belief (activity or particle weight) that supports this pose, in [0, 1].
   double confidence = 0.0;
+  /// What the localizer says about this pose (docs/CONFIDENCE.md). An engine on its own
+  /// leaves it Initializing; MapLocalizer sets it, by the same rules for both methods.
+  LocalizationStatus status = LocalizationStatus::Initializing;
+  /// The places the belief holds, heaviest first. From an engine: its packets or
+  /// clusters; from MapLocalizer: merged into distinct poses, at most StatusParams::top_k.
+  HypothesisList hypotheses;
+  /// How many distinct poses hold a real share (StatusParams::min_share) of the belief
+  /// (set by MapLocalizer).
+  std::size_t hypothesis_count = 0;
+  /// How well the scan fits the map at `pose`: the mean likelihood-field value of its
+  /// endpoints, in [0, 1] (set by MapLocalizer).
+  double fit = 0.0;
 };
 
 /// @brief A global re-initialization: the belief died or left the map and was spread over

@@ -5,6 +5,7 @@
 #include "bioloc/core/likelihood_grid_builder.hpp"
 #include "bioloc/core/mcl/mcl_params.hpp"
 #include "bioloc/core/posecell/pose_cell_params.hpp"
+#include "bioloc/core/status_params.hpp"
 #include "bioloc/core/update_gate.hpp"
 #include "bioloc/core/viewcells/view_cell_params.hpp"
 
@@ -34,6 +35,8 @@ struct PoseCellSetup {
 struct LocalizationConfig {
   PoseCellSetup posecell;
   MclParams mcl;
+  /// How estimates get their status (both methods).
+  StatusParams status;
 };
 
 /// @brief Named presets: "default"; "paper" (pose-cell network as printed, no refinement,
@@ -46,8 +49,8 @@ LocalizationConfig localizationPreset(const std::string& name);
 /// @throws ParameterError naming the key as `posecell.key` or `viewcells.key`.
 void validate(const PoseCellSetup& setup);
 
-/// @brief Checks both localizers' parameters; see validate(PoseCellSetup) and
-/// validateMclParams.
+/// @brief Checks both localizers' parameters and the status rules; see
+/// validate(PoseCellSetup), validateMclParams and validate(StatusParams).
 void validate(const LocalizationConfig& config);
 
 }  // namespace bioloc

@@ -12,6 +12,8 @@
 #include "bioloc/core/localizer_config.hpp"
 #include "bioloc/core/occupancy_grid.hpp"
 #include "bioloc/core/pose2d.hpp"
+#include "bioloc/core/posecell/scan_refiner.hpp"
+#include "bioloc/core/status_monitor.hpp"
 #include "bioloc/core/update_gate.hpp"
 
 namespace bioloc {
@@ -33,7 +35,9 @@ enum class LocalizationMethod { PoseCell, Mcl };
 /// - it owns what it reads: the likelihood grids are built from the map once and shared
 ///   by the engine's models, so the map itself may go away after construction;
 /// - update() before any initialization starts globally;
-/// - each update() returns the estimate (pose, 3×3 covariance, the belief's share);
+/// - each update() returns the estimate (pose, 3×3 covariance, the belief's share), with
+///   its status, its distinct hypotheses and the scan's fit, by one StatusMonitor whose
+///   rules (docs/CONFIDENCE.md) do not depend on the method;
 /// - gate() is the method's UpdateGate, for callers that skip scans while the robot
 ///   stands still (LocalizationDriver applies it to odometry poses).
 /// No file I/O happens in any call. One thread drives one localizer.
@@ -66,14 +70,25 @@ class MapLocalizer final : public Localizer {
   [[nodiscard]] const PoseCellLocalizer* poseCells() const { return posecell_; }
   /// @brief The MCL engine, or null for the pose cells.
   [[nodiscard]] const MclLocalizer* mcl() const { return mcl_; }
+  /// @brief What turns the belief into a status.
+  [[nodiscard]] const StatusMonitor& statusMonitor() const { return monitor_; }
 
  private:
+  // The engine's estimate with its status, after a global start or re-initialization.
+  [[nodiscard]] PoseEstimate unsettledEstimate() const;
+
   LocalizationMethod method_;
   UpdateGate gate_;
   std::unique_ptr<Localizer> engine_;
   PoseCellLocalizer* posecell_ = nullptr;
   MclLocalizer* mcl_ = nullptr;
   bool initialized_ = false;
+  // The method's smooth likelihood field scores the fit, so no grid is built twice.
+  posecell::ScanRefiner fit_scorer_;
+  std::size_t fit_beams_ = 0;
+  StatusMonitor monitor_;
+  std::size_t reinitializations_seen_ = 0;
+  PoseEstimate last_;
 };
 
 /// @brief A localizer for `method` with `config` on `map`; see MapLocalizer.

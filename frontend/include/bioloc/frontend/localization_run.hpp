@@ -51,6 +51,9 @@ struct LocalizationRunOptions {
   /// Pose cells: a landmarks file (docs/LANDMARKS.md) for the local view cells; none: the
   /// run has no view cells (pure pose-cell network).
   std::optional<std::filesystem::path> landmarks;
+  /// Keep each pose's whole estimate (status, covariance, hypotheses) in
+  /// LocalizationRunResult::estimates, for `--status` and `--hypotheses`.
+  bool keep_estimates = false;
   /// Called about every progress_interval wall seconds, and once at the end.
   std::function<void(const RunProgress&)> progress;
   double progress_interval = 1.0;
@@ -59,6 +62,9 @@ struct LocalizationRunOptions {
 /// @brief What a run produced and what it cost.
 struct LocalizationRunResult {
   Trajectory trajectory;  ///< one pose per laser message, at its ipc timestamp
+  /// With keep_estimates: per trajectory pose, the estimate of the update that answered it
+  /// (a gated scan repeats the last update's, with the pose moved by odometry).
+  std::vector<PoseEstimate> estimates;
   std::size_t scans = 0;
   std::size_t updates = 0;
   std::size_t odometry_messages = 0;

@@ -6,6 +6,9 @@
 
 #include <Eigen/Core>
 
+#include "bioloc/core/detail/heaviest_components.hpp"
+#include "bioloc/core/detail/weighted_pose_moments.hpp"
+#include "bioloc/core/hypothesis.hpp"
 #include "bioloc/core/pose2d.hpp"
 #include "bioloc/core/posecell/detail/brick_field.hpp"
 
@@ -21,13 +24,17 @@ struct PacketEstimate {
   std::size_t packet_cells = 0;  ///< cells in the packet
   std::size_t packets = 0;       ///< connected components found
   bool valid = false;            ///< false when the field is empty
+  /// The heaviest packets, heaviest first (the first is the one above), each with its
+  /// share of the total activity: the competing hypotheses.
+  HypothesisList heaviest;
 };
 
 /// @brief Finds packets as connected components and summarises the heaviest one.
 ///
 /// Packets are formed by the cells whose activity is at least threshold_fraction of the
 /// maximum, connected through their 26 neighbours (theta wraps, x/y do not). The packet
-/// with the most activity wins (ties: the one containing the lowest cell). Union-find,
+/// with the most activity wins (ties: the one containing the lowest cell); the next
+/// heaviest are summarised the same way as competing hypotheses. Union-find,
 /// serial and in brick order, so the result is the same for any thread count.
 class PacketEstimator {
  public:
@@ -38,16 +45,18 @@ class PacketEstimator {
   // The steps of estimate(), in order.
   void markMembers(const BrickField& field, float threshold);
   void joinNeighbours(const BrickField& field);
-  std::int32_t labelComponents(const BrickField& field);  // returns the heaviest
+  void labelComponents(const BrickField& field);
   void cacheHeadings(const PoseCellGeometry& g);
-  void summarize(const BrickField& field, std::int32_t best, PacketEstimate& out);
+  void summarize(const BrickField& field, PacketEstimate& out);
   std::int32_t find(std::int32_t i);
 
-  std::vector<std::int32_t> parent_;     // per brick cell; -1: not in any packet
-  std::vector<std::int32_t> component_;  // at a root: its component number
-  std::vector<std::int32_t> members_;    // cells in packets, ascending
-  std::vector<double> mass_;             // per component
-  std::vector<double> heading_;          // per theta layer: centre heading, its cos and sin
+  std::vector<std::int32_t> parent_;                  // per brick cell; -1: not in any packet
+  std::vector<std::int32_t> component_;               // at a root: its component number
+  std::vector<std::int32_t> members_;                 // cells in packets, ascending
+  std::vector<double> mass_;                          // per component
+  detail::ComponentRanking ranking_;                  // the heaviest components
+  std::vector<detail::WeightedPoseMoments> moments_;  // per kept component
+  std::vector<double> heading_;  // per theta layer: centre heading, its cos and sin
   std::vector<double> cos_;
   std::vector<double> sin_;
 };
