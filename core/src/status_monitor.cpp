@@ -23,7 +23,7 @@ HypothesisList mergeHypotheses(const HypothesisList& raw, const StatusParams& pa
     if (home == merged.end()) {
       merged.push_back(h);
     } else {
-      home->weight += h.weight;
+      home->weight = std::min(1.0, home->weight + h.weight);  // shares summed in floating point
     }
   }
   // Folding can lift a lighter pose above one kept before it. Insertion sort: stable (ties
