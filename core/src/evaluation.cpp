@@ -7,11 +7,21 @@
 
 namespace bioloc {
 
-std::vector<PoseError> associate(const Trajectory& estimate, const Trajectory& truth,
-                                 double tolerance, std::size_t* unmatched) {
-  std::vector<PoseError> errors;
-  errors.reserve(estimate.size());
-  std::size_t missing = 0;
+PoseError poseError(const StampedPose& estimate, const Pose2D& truth) {
+  PoseError err;
+  err.stamp = estimate.stamp;
+  err.dx = estimate.pose.x - truth.x;
+  err.dy = estimate.pose.y - truth.y;
+  err.dyaw = normalizeAngle(estimate.pose.theta - truth.theta);
+  err.dist = std::hypot(err.dx, err.dy);
+  return err;
+}
+
+std::vector<std::optional<std::size_t>> nearestTruthIndices(const Trajectory& estimate,
+                                                            const Trajectory& truth,
+                                                            double tolerance) {
+  std::vector<std::optional<std::size_t>> nearest;
+  nearest.reserve(estimate.size());
   std::size_t j = 0;  // both series are sorted, so the nearest truth index only moves forward
   for (const StampedPose& e : estimate) {
     while (j + 1 < truth.size() &&
@@ -19,17 +29,27 @@ std::vector<PoseError> associate(const Trajectory& estimate, const Trajectory& t
       ++j;
     }
     if (truth.empty() || std::abs(truth[j].stamp - e.stamp) > tolerance) {
+      nearest.emplace_back();
+    } else {
+      nearest.emplace_back(j);
+    }
+  }
+  return nearest;
+}
+
+std::vector<PoseError> associate(const Trajectory& estimate, const Trajectory& truth,
+                                 double tolerance, std::size_t* unmatched) {
+  const std::vector<std::optional<std::size_t>> nearest =
+      nearestTruthIndices(estimate, truth, tolerance);
+  std::vector<PoseError> errors;
+  errors.reserve(estimate.size());
+  std::size_t missing = 0;
+  for (std::size_t i = 0; i < estimate.size(); ++i) {
+    if (!nearest[i]) {
       ++missing;
       continue;
     }
-    const Pose2D& t = truth[j].pose;
-    PoseError err;
-    err.stamp = e.stamp;
-    err.dx = e.pose.x - t.x;
-    err.dy = e.pose.y - t.y;
-    err.dyaw = normalizeAngle(e.pose.theta - t.theta);
-    err.dist = std::hypot(err.dx, err.dy);
-    errors.push_back(err);
+    errors.push_back(poseError(estimate[i], truth[*nearest[i]].pose));
   }
   if (unmatched != nullptr) *unmatched = missing;
   return errors;

@@ -65,6 +65,17 @@ struct EvaluationReport {
   std::vector<KidnapRecovery> kidnaps;
 };
 
+/// @brief The error of an estimated pose against the true pose: dx, dy, dist and dyaw
+/// wrapped to (-pi, pi] (docs/EVALUATION.md, "Per-pose errors"), at the estimate's stamp.
+PoseError poseError(const StampedPose& estimate, const Pose2D& truth);
+
+/// @brief For each estimate, the index of the ground-truth pose nearest in time, or nothing
+/// when none lies within the tolerance: the association every statistic uses. Both
+/// trajectories must be sorted by stamp.
+std::vector<std::optional<std::size_t>> nearestTruthIndices(const Trajectory& estimate,
+                                                            const Trajectory& truth,
+                                                            double tolerance);
+
 /// @brief Pair each estimate with the ground-truth pose nearest in time (within tolerance).
 /// Both trajectories must be sorted by stamp.
 std::vector<PoseError> associate(const Trajectory& estimate, const Trajectory& truth,
