@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bioloc/core/evaluation.hpp"
+#include "bioloc/core/status_evaluation.hpp"
 
 namespace bioloc {
 
@@ -39,5 +40,10 @@ inline nlohmann::json evaluationToJson(const EvaluationReport& r) {
           {"missing_groundtruth", r.missing_groundtruth},
           {"coverage", r.coverage}};
 }
+
+/// @brief The status metrics as the documented JSON object under "status"
+/// (docs/EVALUATION.md): poses, scored, confidently_wrong(_poses), share, nees,
+/// nees_position, kidnap_detection, and hypotheses and cue (null when not measured).
+nlohmann::json statusToJson(const StatusReport& r);
 
 }  // namespace bioloc
