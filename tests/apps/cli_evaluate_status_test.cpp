@@ -40,8 +40,7 @@ struct HandMadeRun {
       t.push_back({s, {s, 0.0, 0.0}});
       const bool off = i > 50 && i < 70;
       e.push_back({s, {s, off ? 1.0 : 0.05, 0.0}});
-      const auto said =
-          i >= 60 && i < 70 ? LocalizationStatus::Lost : LocalizationStatus::Tracking;
+      const auto said = i >= 60 && i < 70 ? LocalizationStatus::Lost : LocalizationStatus::Tracking;
       rows.push_back({s, said, 0.8, cov, 1});
       hyps.push_back({s, 1, e.back().pose, 0.6});
       // From 6.2 s the second hypothesis holds the truth.
