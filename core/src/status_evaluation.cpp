@@ -49,7 +49,7 @@ void checkInput(const Trajectory& estimate, const StatusEvaluationInput& input) 
     for (std::size_t i = 0; i < cue.size(); ++i) {
       if (!(cue[i].begin <= cue[i].end) || (i > 0 && cue[i].begin < cue[i - 1].end)) {
         throw std::invalid_argument("evaluateStatus: cue interval " + std::to_string(i) +
-                                    " is empty or overlaps the previous one");
+                                    " ends before it starts or overlaps the previous one");
       }
     }
   }
