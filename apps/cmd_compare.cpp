@@ -43,6 +43,24 @@ std::vector<std::string> splitList(const std::string& text) {
   return items;
 }
 
+// What the run said about itself (docs/CONFIDENCE.md), scored as `evaluate --status` does.
+void printStatusLine(const StatusReport& s) {
+  std::printf("  status: %.1f%% tracking, %.1f%% confidently wrong",
+              100.0 * shareOf(s, LocalizationStatus::Tracking), 100.0 * s.confidently_wrong);
+  if (s.nees.mean_nees) {
+    std::printf(", NEES %.2f (3 expected), %.1f%% inside the 95%% ellipse", *s.nees.mean_nees,
+                100.0 * s.nees.coverage);
+  }
+  for (const KidnapDetection& k : s.kidnap_detection) {
+    if (k.delay) {
+      std::printf("; kidnap at %.1f s detected after %.2f s", k.stamp, *k.delay);
+    } else {
+      std::printf("; kidnap at %.1f s not detected", k.stamp);
+    }
+  }
+  std::printf("\n");
+}
+
 void printTable(const CompareOptions& o, const std::vector<MethodRun>& runs, const CaseMeta& meta) {
   std::printf("\n%s (%s), %d run%s per method\n", o.case_dir.c_str(), meta.scenario.c_str(),
               o.study.runs, o.study.runs > 1 ? "s" : "");
@@ -80,6 +98,7 @@ void printTable(const CompareOptions& o, const std::vector<MethodRun>& runs, con
       }
     }
     std::printf("\n");
+    printStatusLine(r.status_report);
   }
 }
 
@@ -136,7 +155,8 @@ void registerCompare(CLI::App& app, CommandRegistry& registry) {
   sub->footer(
       "A comparison study on one case directory: every method runs --runs times with seeds\n"
       "--seed, --seed+1, ... ; each run is evaluated as `bioloc evaluate` does. Writes to\n"
-      "--output: <method>-run<k>.tum, <method>-run<k>-errors.csv, results.json, results.csv,\n"
+      "--output: <method>-run<k>.tum, <method>-run<k>-errors.csv, <method>-run<k>-status.csv\n"
+      "(docs/CONFIDENCE.md), results.json, results.csv,\n"
       "and PNG figures (map with trajectories, error over time, convergence or kidnap\n"
       "recovery) when python3-matplotlib is installed. Prints the paper's Table I layout.\n"
       "Pose cells use the case's landmarks.txt (local view cells) when it has one, or\n"

@@ -10,14 +10,16 @@
 #include <string>
 #include <vector>
 
+#include "bag_commands.hpp"
 #include "bioloc/core/error.hpp"
 #include "bioloc/frontend/case_directory.hpp"
 #include "bioloc/frontend/localization_run.hpp"
+#include "bioloc/frontend/run_status_records.hpp"
+#include "bioloc/frontend/status_log.hpp"
 #include "bioloc/frontend/tum_io.hpp"
 #include "bioloc/frontend/view_cell_events.hpp"
 #include "bioloc/io/output_file.hpp"
 #include "bioloc/maps/map_loader.hpp"
-#include "bag_commands.hpp"
 #include "command_files.hpp"
 #include "command_registry.hpp"
 #include "ground_options.hpp"
@@ -32,7 +34,7 @@ namespace fs = std::filesystem;
 
 struct LocalizeOptions {
   std::string case_dir, map, log, output, method = "posecell", config, preset = "default";
-  std::string summary_json, landmarks, events, laser = "auto";
+  std::string summary_json, landmarks, events, laser = "auto", status, hypotheses;
   std::vector<double> initial_pose, initial_sigma;
   bool global = false, quiet = false, dump_config = false, no_landmarks = false;
   int threads = 0;
@@ -88,6 +90,8 @@ LocalizeFiles checkFiles(const LocalizeOptions& o) {
   files.output(o.output);
   files.output(o.events);
   files.output(o.summary_json);
+  files.output(o.status);
+  files.output(o.hypotheses);
   return f;
 }
 
@@ -107,6 +111,7 @@ LocalizationRunOptions runOptions(const LocalizeOptions& o, const LocalizeFiles&
   if (o.global) run.initial_pose.reset();
   run.landmarks = files.landmarks;
   run.laser = parseLaserChoice(o.laser);
+  run.keep_estimates = !o.status.empty() || !o.hypotheses.empty();
   if (!o.quiet) {
     auto line = std::make_shared<ProgressLine>();
     run.progress = [line](const RunProgress& p) {
@@ -178,6 +183,11 @@ void writeSummaryJson(const LocalizeOptions& o, const LocalizationRunResult& r) 
   io::writeFileAtomically(o.summary_json, j.dump(2) + '\n');
 }
 
+void writeStatusFiles(const LocalizeOptions& o, const LocalizationRunResult& r) {
+  if (!o.status.empty()) writeStatusCsv(o.status, statusRecords(r));
+  if (!o.hypotheses.empty()) writeHypothesesCsv(o.hypotheses, hypothesisRecords(r));
+}
+
 int runLocalize(const LocalizeOptions& o) {
   const LocalizationConfig config = loadConfig(o);
   if (o.dump_config) {
@@ -189,10 +199,11 @@ int runLocalize(const LocalizeOptions& o) {
 
   const ThreadLimit limit(o.threads);
   const OccupancyGrid map = loadMap(files.map, o.map_options);
-  LocalizationRunResult r = o.bag.bag.empty() ? runLocalization(map, files.log, run)
-                                              : runLocalizeBag(map, o.bag, run);
+  LocalizationRunResult r =
+      o.bag.bag.empty() ? runLocalization(map, files.log, run) : runLocalizeBag(map, o.bag, run);
   run.progress = nullptr;  // ends the progress line
   warnSkippedLasers(r);
+  if (run.keep_estimates) writeStatusFiles(o, r);  // before the trajectory is sorted
   sortByStampWarning(r.trajectory);
   writeTum(o.output, r.trajectory);
   printReport(o, run, r);
@@ -222,6 +233,9 @@ void registerLocalize(CLI::App& app, CommandRegistry& registry) {
       "given by --landmarks or the case's landmarks.txt, re-inject activity where a familiar\n"
       "place is recognised while localization is uncertain: this is what recovers from\n"
       "kidnapping. --no-landmarks runs the bare network; --events writes the injections.\n"
+      "Confidence (both methods, docs/CONFIDENCE.md): --status writes each pose's status\n"
+      "(initializing, tracking, ambiguous, lost), covariance and hypothesis count;\n"
+      "--hypotheses the distinct poses the belief holds. `bioloc evaluate --status` scores them.\n"
       "Examples:\n"
       "  bioloc localize --case data/sim-maze-tracking --method posecell --output est.tum\n"
       "  bioloc localize --map map.yaml --log run.log --method mcl --preset augmented \\\n"
@@ -271,6 +285,11 @@ void registerLocalize(CLI::App& app, CommandRegistry& registry) {
       ->check(CLI::ExistingFile);
   sub->add_flag("--no-landmarks", o->no_landmarks, "Pose cells: no view cells");
   sub->add_option("--events", o->events, "Write the view-cell injections as CSV");
+  sub->add_option("--status", o->status,
+                  "Write per pose: stamp,status,confidence,cov_xx,cov_xy,cov_yy,cov_yawyaw,"
+                  "hypotheses (CSV; docs/CONFIDENCE.md)");
+  sub->add_option("--hypotheses", o->hypotheses,
+                  "Write per pose its top hypotheses: stamp,rank,x,y,yaw,weight (CSV)");
   sub->add_option("--laser", o->laser,
                   "Laser stream of the log: auto (the first type in the log), FLASER, RLASER "
                   "or ROBOTLASER1")

@@ -48,7 +48,7 @@ std::string_view methodName(LocalizationMethod method) {
 
 MapLocalizer::MapLocalizer(LocalizationMethod method, const LocalizationConfig& config,
                            const OccupancyGrid& map)
-    : method_(method), fit_beams_(config.status.fit_beams), monitor_(config.status) {
+    : method_(method), monitor_(config.status) {
   validate(config.status);
   SharedLikelihoodGrid field;
   if (method == LocalizationMethod::Mcl) {
@@ -62,7 +62,12 @@ MapLocalizer::MapLocalizer(LocalizationMethod method, const LocalizationConfig& 
     engine_ = std::move(engine);
     gate_ = config.posecell.gate;
   }
-  fit_scorer_ = posecell::ScanRefiner(std::move(field));
+  const LikelihoodFieldParams fit_field =
+      method == LocalizationMethod::Mcl
+          ? LikelihoodFieldParams{config.mcl.sigma_hit, config.mcl.likelihood_max_dist}
+          : config.posecell.field;
+  fit_ = std::make_unique<ScanFit>(std::move(field), fit_field.sigma, fit_field.max_distance,
+                                   config.status.inlier_distance, config.status.fit_beams);
   last_ = engine_->estimate();
 }
 
@@ -90,8 +95,7 @@ PoseEstimate MapLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
     reinitializations_seen_ = engine_->reinitializations();
     monitor_.restart();
   }
-  const double fit = fit_scorer_.refine(estimate.pose, scan, fit_beams_, 0, 0.0, 0.0).start_score;
-  monitor_.assess(estimate, motion, fit);
+  monitor_.assess(estimate, motion, (*fit_)(estimate.pose, scan));
   last_ = estimate;
   return estimate;
 }

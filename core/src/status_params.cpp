@@ -21,6 +21,7 @@ constexpr ParameterRange kStreak{1.0, 1000.0};
 constexpr ParameterRange kJumpDistance{0.0, 1000.0, true};
 constexpr ParameterRange kBaselineRate{0.0, 1.0, true};
 constexpr ParameterRange kFitBeams{3.0, 100000.0};
+constexpr ParameterRange kInlierDistance{0.0, 10.0, true};
 
 constexpr ParameterSection check{"status"};
 
@@ -39,6 +40,7 @@ void validate(const StatusParams& p) {
   check("jump_angle", p.jump_angle, kAngle, "rad");
   check("baseline_rate", p.baseline_rate, kBaselineRate);
   check("fit_beams", static_cast<double>(p.fit_beams), kFitBeams);
+  check("inlier_distance", p.inlier_distance, kInlierDistance, "m");
 }
 
 }  // namespace bioloc

@@ -127,6 +127,7 @@ void forEachStatusField(StatusParams& p, Visit&& visit) {
   visit("jump_angle", p.jump_angle);
   visit("baseline_rate", p.baseline_rate);
   visit("fit_beams", p.fit_beams);
+  visit("inlier_distance", p.inlier_distance);
 }
 
 struct EnumName {

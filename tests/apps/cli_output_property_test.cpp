@@ -208,15 +208,21 @@ CommandUnderTest compareCommand() {
   };
   c.outputs = {{"--output", "out/results"}};
   c.directory_flags = {"--output"};
-  c.may_create = {"out/results/*-run1.tum",        "out/results/*-run1-errors.csv",
-                  "out/results/*-run1-events.csv", "out/results/results.json",
-                  "out/results/results.csv",       "out/results/*.png"};
+  c.may_create = {"out/results/*-run1.tum",
+                  "out/results/*-run1-errors.csv",
+                  "out/results/*-run1-events.csv",
+                  "out/results/*-run1-status.csv",
+                  "out/results/results.json",
+                  "out/results/results.csv",
+                  "out/results/*.png"};
   c.must_create = {"out/results/results.json",
                    "out/results/results.csv",
                    "out/results/posecell-run1.tum",
                    "out/results/mcl-run1.tum",
                    "out/results/posecell-run1-errors.csv",
-                   "out/results/mcl-run1-errors.csv"};
+                   "out/results/mcl-run1-errors.csv",
+                   "out/results/posecell-run1-status.csv",
+                   "out/results/mcl-run1-status.csv"};
   c.inputs = {"case/map.yaml", "case/map.pgm", "case/run.log", "case/meta.json",
               "case/landmarks.txt"};
   return c;

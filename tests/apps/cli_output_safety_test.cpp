@@ -356,7 +356,7 @@ TEST(OutputSafety, LocalizeLeavesTheUsersTmpFileAlone) {
 bool isCompareOutputOfRun(const std::string& name, int run) {
   const std::string k = "-run" + std::to_string(run);
   for (const char* m : {"posecell", "mcl"}) {
-    for (const char* suffix : {".tum", "-errors.csv", "-events.csv"}) {
+    for (const char* suffix : {".tum", "-errors.csv", "-events.csv", "-status.csv"}) {
       if (name == std::string(m) + k + suffix) return true;
     }
   }
@@ -465,7 +465,8 @@ TEST(OutputSafety, CompareReportsAWriteThatFails) {
   // file or a staging directory of bioloc's.
   std::vector<std::string> names;
   for (const char* m : {"mcl", "posecell"}) {
-    for (const char* suffix : {"-run1.tum", "-run1-errors.csv", "-run1-events.csv"}) {
+    for (const char* suffix :
+         {"-run1.tum", "-run1-errors.csv", "-run1-events.csv", "-run1-status.csv"}) {
       names.push_back(str(out / (std::string(m) + suffix)) + ":");
     }
   }

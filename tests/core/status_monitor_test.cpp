@@ -136,7 +136,7 @@ TEST(StatusMonitor, PoorFitEndsTrackingOnlyAfterLostAfterScans) {
   EXPECT_NEAR(monitor.fitBaseline(), 0.9, 1e-12);
   for (std::size_t i = 1; i <= p.lost_after; ++i) {
     PoseEstimate e = oneAt(1.0);
-    monitor.assess(e, kStill, 0.4);  // below 0.6 of the 0.9 baseline
+    monitor.assess(e, kStill, 0.4);  // below fit_drop_ratio of the 0.9 baseline
     EXPECT_EQ(e.status, i < p.lost_after ? LocalizationStatus::Tracking : LocalizationStatus::Lost)
         << "poor scan " << i;
   }

@@ -12,7 +12,7 @@
 #include "bioloc/core/localizer_config.hpp"
 #include "bioloc/core/occupancy_grid.hpp"
 #include "bioloc/core/pose2d.hpp"
-#include "bioloc/core/posecell/scan_refiner.hpp"
+#include "bioloc/core/scan_fit.hpp"
 #include "bioloc/core/status_monitor.hpp"
 #include "bioloc/core/update_gate.hpp"
 
@@ -84,8 +84,7 @@ class MapLocalizer final : public Localizer {
   MclLocalizer* mcl_ = nullptr;
   bool initialized_ = false;
   // The method's smooth likelihood field scores the fit, so no grid is built twice.
-  posecell::ScanRefiner fit_scorer_;
-  std::size_t fit_beams_ = 0;
+  std::unique_ptr<ScanFit> fit_;
   StatusMonitor monitor_;
   std::size_t reinitializations_seen_ = 0;
   PoseEstimate last_;

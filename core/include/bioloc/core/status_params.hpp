@@ -17,8 +17,8 @@ struct StatusParams {
   std::size_t top_k = 4;
   /// @brief The scan fits poorly when its fit falls below this share of the fit seen
   /// while tracking (the baseline), or below min_fit.
-  double fit_drop_ratio = 0.6;
-  /// @brief A fit below this is poor on any map (likelihood-field units, 0..1).
+  double fit_drop_ratio = 0.85;
+  /// @brief A fit below this is poor on any map (a share of the endpoints, 0..1).
   double min_fit = 0.15;
   /// @brief Consecutive poorly fitting scans that make a tracked pose lost.
   std::size_t lost_after = 2;
@@ -34,6 +34,9 @@ struct StatusParams {
   double baseline_rate = 0.05;
   /// @brief Beams (evenly spread) whose endpoints measure the fit.
   std::size_t fit_beams = 90;
+  /// @brief The fit is the share of those endpoints within this distance (m) of the map's
+  /// obstacles; below the likelihood field's max distance.
+  double inlier_distance = 0.1;
 };
 
 /// @brief Checks every status parameter against its range (docs/PARAMETERS.md).

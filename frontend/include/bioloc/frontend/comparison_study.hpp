@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bioloc/core/evaluation.hpp"
+#include "bioloc/core/status_evaluation.hpp"
 #include "bioloc/frontend/localization_run.hpp"
 #include "bioloc/io/output_directory.hpp"
 
@@ -37,7 +38,9 @@ struct MethodRun {
   std::uint64_t seed = 0;
   std::filesystem::path estimate;  ///< the TUM trajectory written
   std::filesystem::path errors;    ///< per-pose errors, CSV (stamp,dx,dy,dyaw,dist)
+  std::filesystem::path status;    ///< per-pose status, CSV (docs/CONFIDENCE.md)
   EvaluationReport report;
+  StatusReport status_report;  ///< what the run said about itself, scored (evaluate --status)
   LocalizationRunResult cost;  ///< trajectory moved out; counts and timings kept
 };
 
@@ -46,8 +49,8 @@ struct MethodRun {
 /// user's and is kept when the directory is written again.
 io::DirectoryLayout comparisonOutputLayout();
 
-/// @brief Run the study; writes <method>-run<r>.tum and -errors.csv per run into out_dir
-/// (which must exist: the staging directory of an io::OutputDirectory), and -events.csv
+/// @brief Run the study; writes <method>-run<r>.tum, -errors.csv and -status.csv per run into
+/// out_dir (which must exist: the staging directory of an io::OutputDirectory), and -events.csv
 /// (view-cell injections) for pose-cell runs with landmarks.
 std::vector<MethodRun> runComparison(const std::filesystem::path& case_dir,
                                      const std::filesystem::path& out_dir,
