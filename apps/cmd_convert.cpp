@@ -98,9 +98,13 @@ void registerConvert(CLI::App& app, CommandRegistry& registry) {
       "  meta.json         scenario, initial pose, kidnap times, timestamp notes\n"
       "With --kidnap N the log is spliced N times (near 50 s, 150 s, ...): the robot jumps\n"
       "1-3 m (even splices) or more than 5 m (odd splices) while odometry reports no motion.\n"
-      "Example:\n"
+      "With --keep-every N only every Nth scan goes into run.log and groundtruth.tum; the\n"
+      "odometry of the others stays as ODOM lines (a sparse-scan case).\n"
+      "Examples:\n"
       "  bioloc convert radish freiburg-079-corrected.log.gz --output cases/fr079 \\\n"
-      "         --source \"Radish, Freiburg building 079\"");
+      "         --source \"Radish, Freiburg building 079\"\n"
+      "  bioloc convert radish freiburg-101-corrected.log.gz --output cases/fr101-sparse \\\n"
+      "         --keep-every 5");
   sub->add_option("log", opt->log, "Corrected CARMEN log (.log, .clf or .gz)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -128,6 +132,11 @@ void registerConvert(CLI::App& app, CommandRegistry& registry) {
   sub->add_flag("!--keep-reverse-sign", opt->params.repair_reverse_motion,
                 "Keep odometry increments as logged even where the corrected path backs up\n"
                 "and the odometry does not (by default their translation is mirrored)");
+  sub->add_option("--keep-every", opt->params.keep_every,
+                  "Keep every Nth laser scan (odometry all kept; the map still uses every\n"
+                  "scan): a sparse-scan case with large odometry steps between scans")
+      ->capture_default_str()
+      ->check(wholeNumberIn(1, 1000000, "--keep-every"));
   sub->add_flag("--force", opt->force, "Write into a non-empty output directory");
 
   registry.add(sub, [opt] {
@@ -147,6 +156,11 @@ void registerConvert(CLI::App& app, CommandRegistry& registry) {
     if (opt->params.kidnaps == 0) {
       std::printf("  odometry    drifts %.2f m from the truth by the end (max %.2f m)\n",
                   r.odometry_drift_final, r.odometry_drift_max);
+    }
+    if (r.dropped_scans > 0) {
+      std::printf(
+          "  thinned     1 scan in %zu kept; %zu dropped, their odometry kept as ODOM lines\n",
+          opt->params.keep_every, r.dropped_scans);
     }
     if (r.reverse_steps_repaired > 0) {
       std::printf(

@@ -228,11 +228,28 @@ carmen::MessageStamps stampsAt(double t, const std::string& host) {
   return s;
 }
 
+// One scan of the run: the ROBOTLASER1 line at the odometry pose and its TRUEPOS line.
+void writeScan(carmen::LogWriter& writer, const SourceScan& s, double t, const Pose2D& odom,
+               const std::string& host) {
+  carmen::LaserMessage out;
+  out.type = carmen::LaserType::RobotLaser1;
+  out.scan = s.message.scan;
+  out.scan.stamp = t;
+  out.scan.sensor_offset = {};
+  out.robot_pose = odom;
+  out.laser_pose = odom;
+  out.stamps = stampsAt(t, host);
+  writer.write(out);
+  writer.write(carmen::TruePosMessage{s.corrected, odom, stampsAt(t, host)});
+}
+
 }  // namespace
 
 RadishConversionReport convertRadish(const fs::path& corrected_log, const fs::path& output_dir,
                                      const RadishConversionParams& params) {
   if (params.kidnaps < 0) throw ConfigError("the number of kidnaps cannot be negative");
+  if (params.keep_every < 1)
+    throw ConfigError("keep_every must be at least 1 (1 keeps every scan)");
   io::noteInput(corrected_log);  // the source may sit in the output directory as run.log
   io::OutputDirectory staging(output_dir, caseDirectoryLayout());
   std::size_t repaired = 0;
@@ -268,23 +285,25 @@ RadishConversionReport convertRadish(const fs::path& corrected_log, const fs::pa
   std::size_t in_free = 0;
   std::size_t odom_index = 0;
   const std::string host = "bioloc";
+  std::size_t run_scan = 0;  // position in the output run, before thinning
   for (const Segment& seg : segments) {
-    for (std::size_t k = seg.first; k <= seg.last; ++k) {
+    for (std::size_t k = seg.first; k <= seg.last; ++k, ++run_scan) {
       const SourceScan& s = log.scans[k];
       const double t = s.message.scan.stamp + seg.time_offset;
       const Pose2D odom = compose(seg.odometry_transform, s.raw_odometry);
-      carmen::LaserMessage out;
-      out.type = carmen::LaserType::RobotLaser1;
-      out.scan = s.message.scan;
-      out.scan.stamp = t;
-      out.scan.sensor_offset = {};
-      out.robot_pose = odom;
-      out.laser_pose = odom;
-      out.stamps = stampsAt(t, host);
-      writer.write(out);
-      writer.write(carmen::TruePosMessage{s.corrected, odom, stampsAt(t, host)});
-      truth.push_back({t, s.corrected});
-      in_free += map.atWorld(s.corrected.x, s.corrected.y) == Occupancy::Free ? 1 : 0;
+      if (run_scan % params.keep_every == 0) {
+        writeScan(writer, s, t, odom, host);
+        truth.push_back({t, s.corrected});
+        in_free += map.atWorld(s.corrected.x, s.corrected.y) == Occupancy::Free ? 1 : 0;
+      } else {
+        // A dropped scan's odometry reading stays in the log.
+        carmen::OdomMessage om;
+        om.pose = odom;
+        om.stamps = stampsAt(t, host);
+        writer.write(om);
+        ++report.output_odometry;
+        ++report.dropped_scans;
+      }
       if (k > seg.first) report.path_length += distance(log.scans[k - 1].corrected, s.corrected);
       if (params.kidnaps == 0) {
         const double drift = distance(odom, s.corrected);
@@ -329,6 +348,7 @@ RadishConversionReport convertRadish(const fs::path& corrected_log, const fs::pa
   }
   meta.extra["truth_in_free_fraction"] = report.truth_in_free_fraction;
   meta.extra["odometry_reverse_steps_repaired"] = report.reverse_steps_repaired;
+  if (params.keep_every > 1) meta.extra["keep_every"] = params.keep_every;
   writeCaseMeta(dir.meta(), meta);
   staging.commit();
   return report;

@@ -249,6 +249,59 @@ TEST(RadishConverter, RestoresTheSignOfReverseMotionUnlessAskedNotTo) {
   EXPECT_NEAR(b.scans[30].robot_pose.x - b.scans[0].robot_pose.x, 3.0, 1e-9);
 }
 
+bool samePose(const Pose2D& a, const Pose2D& b) {
+  return std::abs(a.x - b.x) < 1e-9 && std::abs(a.y - b.y) < 1e-9 &&
+         std::abs(normalizeAngle(a.theta - b.theta)) < 1e-9;
+}
+
+TEST(RadishConverter, KeepEveryThinsTheScansButKeepsAllOdometry) {
+  test::ScratchDir tmp;
+  const SyntheticLog src = writeCorrectedLog(tmp.file("corrected.log"), 121, 0.25);
+  const RadishConversionReport all =
+      convertRadish(tmp.file("corrected.log"), tmp.file("all"), RadishConversionParams{});
+  RadishConversionParams params;
+  params.keep_every = 5;
+  const RadishConversionReport r =
+      convertRadish(tmp.file("corrected.log"), tmp.file("thin"), params);
+  EXPECT_EQ(r.source_scans, 121u);
+  EXPECT_EQ(r.output_scans, 25u);  // scans 0, 5, ..., 120
+  EXPECT_EQ(r.dropped_scans, 96u);
+  // Every source ODOM line is kept, and each dropped scan adds one with its odometry.
+  EXPECT_EQ(r.output_odometry, all.output_odometry + 96u);
+
+  const CaseContent dense = readCase(CaseDirectory{tmp.file("all")}.runLog());
+  const CaseContent c = readCase(CaseDirectory{tmp.file("thin")}.runLog());
+  ASSERT_EQ(c.scans.size(), 25u);
+  ASSERT_EQ(c.truepos.size(), 25u);
+  for (std::size_t k = 0; k < c.scans.size(); ++k) {
+    const carmen::LaserMessage& d = dense.scans[5 * k];
+    EXPECT_DOUBLE_EQ(c.scans[k].scan.stamp, d.scan.stamp) << k;
+    EXPECT_TRUE(samePose(c.scans[k].robot_pose, d.robot_pose)) << k;
+    EXPECT_NEAR(c.truepos[k].true_pose.x, src.truth[5 * k].x, 1e-9) << k;
+  }
+  // The odometry of a dropped scan is an ODOM line at its stamp, at its odometry pose.
+  bool found = false;
+  for (const carmen::OdomMessage& o : c.odometry) {
+    if (std::abs(o.stamps.ipc - dense.scans[7].scan.stamp) < 1e-9 &&
+        samePose(o.pose, dense.scans[7].robot_pose)) {
+      found = true;
+    }
+  }
+  EXPECT_TRUE(found) << "the odometry of dropped scan 7 is missing";
+  const Trajectory truth = readTum(CaseDirectory{tmp.file("thin")}.groundTruth());
+  ASSERT_EQ(truth.size(), 25u);
+  EXPECT_NEAR(truth[3].stamp, dense.scans[15].scan.stamp, 1e-6);
+  // The map still comes from every scan: thinning leaves it as it was.
+  EXPECT_EQ(r.map_width, all.map_width);
+  EXPECT_EQ(r.map_height, all.map_height);
+  const CaseMeta meta = readCaseMeta(CaseDirectory{tmp.file("thin")}.meta());
+  EXPECT_EQ(meta.extra.at("keep_every"), 5);
+  EXPECT_FALSE(readCaseMeta(CaseDirectory{tmp.file("all")}.meta()).extra.contains("keep_every"));
+
+  params.keep_every = 0;
+  EXPECT_THROW(convertRadish(tmp.file("corrected.log"), tmp.file("zero"), params), ConfigError);
+}
+
 TEST(RadishConverter, AllZeroStampsAreReplacedAndSaidSo) {
   test::ScratchDir tmp;
   std::ofstream out(tmp.file("zero.log"));

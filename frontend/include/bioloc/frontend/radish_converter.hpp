@@ -28,6 +28,11 @@ struct RadishConversionParams {
   /// (their odometry never goes backwards). Mirror an increment's translation when the
   /// corrected step clearly goes backwards and the increment forwards.
   bool repair_reverse_motion = true;
+  /// Keep every Nth laser scan of the run (1 = all). The scans in between are dropped from
+  /// run.log and groundtruth.tum, but their odometry is not: each becomes an ODOM line at
+  /// its stamp, and every ODOM line of the source is kept. The map still comes from every
+  /// scan. Makes sparse-scan cases (large odometry steps between scans) from a dense log.
+  std::size_t keep_every = 1;
 };
 
 /// @brief What a conversion produced, with the sanity figures worth printing.
@@ -45,6 +50,7 @@ struct RadishConversionReport {
   double truth_in_free_fraction = 0.0;     ///< share of scans whose true pose lies on a Free cell
   int map_width = 0, map_height = 0;       ///< cells
   std::size_t reverse_steps_repaired = 0;  ///< scan intervals whose odometry was mirrored
+  std::size_t dropped_scans = 0;           ///< scans left out by keep_every (as ODOM lines)
 };
 
 /// @brief Convert a SLAM-corrected Radish CARMEN log into a case directory.
@@ -56,7 +62,9 @@ struct RadishConversionReport {
 /// the corrected poses), run.log (ODOM + ROBOTLASER1 + TRUEPOS, odometry poses),
 /// groundtruth.tum (corrected poses) and meta.json. A kidnap splices the log: the run
 /// jumps forward to a scan whose pose is the wanted distance away while odometry reports
-/// no motion, and the clock continues without a gap.
+/// no motion, and the clock continues without a gap. keep_every > 1 thins the scans.
+/// @throws ConfigError for negative kidnaps or keep_every = 0; InputError for a log
+///         without two scans or without a place to splice a kidnap to.
 RadishConversionReport convertRadish(const std::filesystem::path& corrected_log,
                                      const std::filesystem::path& output_dir,
                                      const RadishConversionParams& params);
