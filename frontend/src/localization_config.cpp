@@ -95,6 +95,8 @@ void forEachMclField(MclParams& p, Visit&& visit) {
   visit("alpha2", p.alpha2);
   visit("alpha3", p.alpha3);
   visit("alpha4", p.alpha4);
+  visit("max_motion_step_d", p.max_motion_step_d);
+  visit("max_motion_step_a", p.max_motion_step_a);
   visit("min_particles", p.min_particles);
   visit("max_particles", p.max_particles);
   visit("kld_err", p.kld_err);

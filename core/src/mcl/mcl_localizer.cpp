@@ -81,6 +81,7 @@ MclLocalizer::MclLocalizer(SharedLikelihoodGrid field, const Grid2D<std::uint8_t
                            const MclParams& params)
     : params_(validated(params)),
       noise_{params.alpha1, params.alpha2, params.alpha3, params.alpha4},
+      step_limit_{params.max_motion_step_d, params.max_motion_step_a},
       rng_(params.seed),
       sensor_(checkedField(field),
               {params.z_hit, params.z_rand, params.max_beams, params.sensor_model}),
@@ -169,13 +170,20 @@ void MclLocalizer::predict(const Pose2D& motion) {
     throw ConfigError("MCL odometry motion must be finite");
   }
   const mcl::StreamDraws draws = rng_.stream(epoch_++, RngStream::Motion);
-  const mcl::OdometryIncrement inc = mcl::decomposeOdometry(motion);
+  // A long motion (sparse scans) is sampled as a chain of shorter arcs; see
+  // MclParams::max_motion_step_d. One step (k = 1) is AMCL's model exactly.
+  const std::size_t steps = mcl::motionSubsteps(motion, step_limit_);
+  const mcl::OdometryIncrement inc = mcl::decomposeOdometry(mcl::motionFraction(motion, steps));
   const mcl::OdometryNoiseStd sd = mcl::odometryNoiseStd(inc, noise_);
   forEachParticle(poses_.size(), [&](std::size_t i) {
     const mcl::IndexDraws d = draws.at(i);
-    const auto [n_rot1, n_trans] = d.normalPair(0);
-    const double n_rot2 = d.normal(1);
-    poses_[i] = mcl::applyOdometrySample(poses_[i], inc, sd, n_rot1, n_trans, n_rot2);
+    Pose2D pose = poses_[i];
+    for (std::size_t k = 0; k < steps; ++k) {
+      const auto [n_rot1, n_trans] = d.normalPair(2 * k);
+      const double n_rot2 = d.normal(2 * k + 1);
+      pose = mcl::applyOdometrySample(pose, inc, sd, n_rot1, n_trans, n_rot2);
+    }
+    poses_[i] = pose;
   });
   estimate_stale_ = true;
 }

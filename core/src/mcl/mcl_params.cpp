@@ -27,6 +27,8 @@ constexpr ParameterRange kMaxBeams{1.0, 100000.0};  // the CARMEN reader's beam 
 constexpr ParameterRange kResampleInterval{1.0, 1000.0};
 constexpr ParameterRange kRecoveryAlpha{0.0, 1.0};
 constexpr ParameterRange kUpdateMinD{0.0, 100.0};
+constexpr ParameterRange kMotionStepD{0.0, 100.0};
+constexpr ParameterRange kMotionStepA{0.0, kTwoPi};
 constexpr ParameterRange kUpdateMinA{0.0, kTwoPi};
 
 constexpr ParameterSection check{"mcl"};
@@ -47,6 +49,8 @@ MclParams mclPreset(std::string_view name) {
   if (name == "amcl_literal") {
     params.kld_z = 0.99;
     params.sensor_model = MclSensorModel::AmclCube;
+    params.max_motion_step_d = 0.0;
+    params.max_motion_step_a = 0.0;
     return params;
   }
   throw ConfigError("unknown MCL preset '" + std::string(name) +
@@ -60,6 +64,8 @@ void validateMclParams(const MclParams& p) {
   check("alpha2", p.alpha2, kAlpha, "rad^2/m^2");
   check("alpha3", p.alpha3, kAlpha, "m^2/m^2");
   check("alpha4", p.alpha4, kAlpha, "m^2/rad^2");
+  check("max_motion_step_d", p.max_motion_step_d, kMotionStepD, "m");
+  check("max_motion_step_a", p.max_motion_step_a, kMotionStepA, "rad");
   check("min_particles", static_cast<double>(p.min_particles), kParticles);
   check("max_particles", static_cast<double>(p.max_particles), kParticles);
   if (p.max_particles < p.min_particles) {

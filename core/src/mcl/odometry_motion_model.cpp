@@ -16,7 +16,66 @@ double noiseMagnitude(double rotation) {
   return std::min(a, std::numbers::pi - a);
 }
 
+// The SE(2) exponential of a twist (u, turn) maps u through V(turn) = [[a, -b], [b, a]]
+// with a = sin(turn)/turn and b = (1 - cos(turn))/turn; the series near zero avoids 0/0.
+struct ArcCoefficients {
+  double a;
+  double b;
+};
+
+ArcCoefficients arcCoefficients(double turn) {
+  if (std::abs(turn) < 1e-6) {
+    return {1.0 - turn * turn / 6.0, 0.5 * turn};
+  }
+  return {std::sin(turn) / turn, (1.0 - std::cos(turn)) / turn};
+}
+
+// The twist of a motion: translation u along the arc (u = V⁻¹ t) and its turn.
+struct Twist {
+  double ux;
+  double uy;
+  double turn;
+};
+
+Twist logarithm(const Pose2D& motion) {
+  const double turn = normalizeAngle(motion.theta);
+  const auto [a, b] = arcCoefficients(turn);
+  // det V = a² + b² = 2(1 - cos turn)/turn² > 0 on [-π, π].
+  const double det = a * a + b * b;
+  return {(a * motion.x + b * motion.y) / det, (-b * motion.x + a * motion.y) / det, turn};
+}
+
+std::size_t stepsFor(double amount, double limit) {
+  if (!(limit > 0.0)) {
+    return 1;
+  }
+  const double k = std::ceil(amount / limit);
+  // Also catches NaN: the caller has checked the motion is finite, but never loop on it.
+  return k < static_cast<double>(kMaxMotionSubsteps)
+             ? std::max<std::size_t>(1, static_cast<std::size_t>(k))
+             : kMaxMotionSubsteps;
+}
+
 }  // namespace
+
+std::size_t motionSubsteps(const Pose2D& motion, const MotionStepLimit& limit) {
+  const Twist t = logarithm(motion);
+  return std::max(stepsFor(std::hypot(t.ux, t.uy), limit.max_distance),
+                  stepsFor(std::abs(t.turn), limit.max_turn));
+}
+
+Pose2D motionFraction(const Pose2D& motion, std::size_t k) {
+  if (k <= 1) {
+    return motion;
+  }
+  const Twist t = logarithm(motion);
+  const double inv_k = 1.0 / static_cast<double>(k);
+  const double ux = t.ux * inv_k;
+  const double uy = t.uy * inv_k;
+  const double turn = t.turn * inv_k;
+  const auto [a, b] = arcCoefficients(turn);
+  return {a * ux - b * uy, b * ux + a * uy, turn};
+}
 
 OdometryIncrement decomposeOdometry(const Pose2D& motion) {
   OdometryIncrement inc;

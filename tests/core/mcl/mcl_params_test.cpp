@@ -17,6 +17,9 @@ TEST(MclParams, DefaultsAreNav2Amcl) {
   EXPECT_EQ(p.alpha2, 0.2);
   EXPECT_EQ(p.alpha3, 0.2);
   EXPECT_EQ(p.alpha4, 0.2);
+  // Beyond nav2: long motions are sampled in arcs of at most 0.5 m and 0.5 rad.
+  EXPECT_EQ(p.max_motion_step_d, 0.5);
+  EXPECT_EQ(p.max_motion_step_a, 0.5);
   EXPECT_EQ(p.min_particles, 500u);
   EXPECT_EQ(p.max_particles, 2000u);
   EXPECT_EQ(p.kld_err, 0.05);
@@ -48,6 +51,8 @@ TEST(MclParams, Presets) {
   const MclParams literal = mclPreset("amcl_literal");
   EXPECT_EQ(literal.kld_z, 0.99);
   EXPECT_EQ(literal.sensor_model, MclSensorModel::AmclCube);
+  EXPECT_EQ(literal.max_motion_step_d, 0.0);  // nav2 samples every motion in one step
+  EXPECT_EQ(literal.max_motion_step_a, 0.0);
 
   for (std::string_view name : mclPresetNames()) {
     EXPECT_NO_THROW(validateMclParams(mclPreset(name)));
@@ -63,6 +68,9 @@ TEST(MclParams, ValidationRejectsEachBadField) {
       [=](MclParams& p) { p.alpha2 = nan; },
       [](MclParams& p) { p.alpha3 = -1.0; },
       [](MclParams& p) { p.alpha4 = std::numeric_limits<double>::infinity(); },
+      [](MclParams& p) { p.max_motion_step_d = -0.5; },
+      [=](MclParams& p) { p.max_motion_step_a = nan; },
+      [](MclParams& p) { p.max_motion_step_a = 7.0; },
       [](MclParams& p) { p.min_particles = 0; },
       [](MclParams& p) { p.max_particles = p.min_particles - 1; },
       [](MclParams& p) { p.kld_err = 0.0; },

@@ -117,6 +117,7 @@ class MclLocalizer : public Localizer {
 
   MclParams params_;
   mcl::OdometryNoise noise_;
+  mcl::MotionStepLimit step_limit_;
   mcl::CounterRng rng_;
   mcl::LikelihoodFieldModel sensor_;
   mcl::FreeSpaceSampler free_space_;

@@ -33,6 +33,13 @@ struct MclParams {
   double alpha3 = 0.2;  ///< [alpha3] translation variance from translation, m²/m²
   double alpha4 = 0.2;  ///< [alpha4] translation variance from rotation, m²/rad²
 
+  /// Longest odometry motion sampled as one step of the motion model: a longer one
+  /// (sparse scans) is sampled as a chain of equal arcs within both limits, so its noise
+  /// is that of the same path driven in short steps. 0 = no limit (nav2). Twice nav2's
+  /// update gate, so a gated update of a dense scan stream is one step, as in AMCL.
+  double max_motion_step_d = 0.5;  ///< metres of arc length per motion step
+  double max_motion_step_a = 0.5;  ///< radians of turn per motion step
+
   std::size_t min_particles = 500;   ///< [min_particles] lower bound of the KLD set size
   std::size_t max_particles = 2000;  ///< [max_particles] upper bound; also the init size
   double kld_err = 0.05;             ///< [pf_err] KL distance bound ε of Fox's sampling
@@ -59,7 +66,7 @@ struct MclParams {
 
 /// @brief A named parameter set: "amcl" (the defaults), "augmented" (Augmented MCL
 /// recovery on, alpha_slow 0.001 / alpha_fast 0.1) or "amcl_literal" (nav2 reproduced
-/// bug for bug: kld_z 0.99 and the cube sensor model).
+/// bug for bug: kld_z 0.99, the cube sensor model, long motions sampled in one step).
 /// @throws ConfigError for an unknown name.
 [[nodiscard]] MclParams mclPreset(std::string_view name);
 

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+
 #include "bioloc/core/pose2d.hpp"
 
 namespace bioloc::mcl {
@@ -32,6 +34,32 @@ struct OdometryNoiseStd {
   double trans = 0.0;  ///< metres
   double rot2 = 0.0;   ///< radians
 };
+
+/// @brief The longest motion the model samples in one step; 0 leaves that axis unlimited.
+///
+/// AMCL's noise grows with the step (standard deviations proportional to it), which fits
+/// the short steps between gated updates but makes one long step (sparse scans) far
+/// noisier than the same path driven in short ones. A motion beyond either limit is
+/// sampled as a chain of equal arcs within both (see motionSubsteps).
+struct MotionStepLimit {
+  double max_distance = 0.0;  ///< metres of arc length per step
+  double max_turn = 0.0;      ///< radians of heading change per step
+};
+
+/// @brief Upper bound of motionSubsteps: a longer motion is sampled in this many (longer)
+/// steps, so that an odometry jump cannot make the motion step arbitrarily slow.
+inline constexpr std::size_t kMaxMotionSubsteps = 100;
+
+/// @brief Number k of equal arcs the motion is sampled as: the smallest k whose arcs keep
+/// within both limits, at least 1 and at most kMaxMotionSubsteps. The arc is the motion's
+/// constant-curvature path (its SE(2) logarithm): its length and turn are what a robot
+/// driving it covers, and a reversing motion counts by its distance, not as a half turn.
+[[nodiscard]] std::size_t motionSubsteps(const Pose2D& motion, const MotionStepLimit& limit);
+
+/// @brief One of k equal arcs whose chain is the motion: exp(log(motion) / k) in SE(2).
+/// Composing k of them gives the motion back (up to rounding); k ≤ 1 returns the motion
+/// itself, bit for bit.
+[[nodiscard]] Pose2D motionFraction(const Pose2D& motion, std::size_t k);
 
 /// @brief Splits a motion given in the robot frame of its start (between(odom_prev,
 /// odom_now)) into rot1, trans, rot2. Below 1 cm of travel rot1 is 0, as in AMCL, because
