@@ -11,6 +11,8 @@
 #include <numbers>
 #include <vector>
 
+#include <tbb/global_control.h>
+
 #include "bioloc/core/mcl/mcl_localizer.hpp"
 #include "bioloc/core/mcl/odometry_motion_model.hpp"
 #include "core/mcl/synthetic_world.hpp"
@@ -211,6 +213,33 @@ TEST(MclSparseScans, TracksLongStridesBetterThanOneStepSampling) {
   }
   // The same runs with AMCL's single-step sampling: the checks above are not vacuous.
   EXPECT_GT(amcl_sum, 1.5 * fixed_sum);
+}
+
+// The particles after a few long strides with `threads` worker threads.
+std::vector<Pose2D> stridesWithThreads(int threads) {
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                                  static_cast<std::size_t>(threads));
+  const SyntheticWorld& world = mcl_test::asymmetricRoom();
+  const std::vector<Pose2D> path = stridePath();
+  MclParams params;
+  params.seed = 3;
+  MclLocalizer mcl(world.field, world.free_mask, params);
+  mcl.initializeGaussian(path.front(), 0.3, 0.2);
+  for (std::size_t k = 1; k < 8; ++k) {
+    mcl.update(between(path[k - 1], path[k]), castScan(world, path[k], 91, 1.5 * kPi, 10.0));
+  }
+  return {mcl.particles().begin(), mcl.particles().end()};
+}
+
+TEST(MclSparseScans, ArcSamplingIsIdenticalForAnyThreadCount) {
+  const std::vector<Pose2D> one = stridesWithThreads(1);
+  const std::vector<Pose2D> two = stridesWithThreads(2);
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    ASSERT_EQ(one[i].x, two[i].x) << i;
+    ASSERT_EQ(one[i].y, two[i].y) << i;
+    ASSERT_EQ(one[i].theta, two[i].theta) << i;
+  }
 }
 
 }  // namespace
