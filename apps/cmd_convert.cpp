@@ -136,7 +136,7 @@ void registerConvert(CLI::App& app, CommandRegistry& registry) {
                   "Keep every Nth laser scan (odometry all kept; the map still uses every\n"
                   "scan): a sparse-scan case with large odometry steps between scans")
       ->capture_default_str()
-      ->check(wholeNumberIn(1, 1000000, "--keep-every"));
+      ->check(wholeNumberIn(1, 1000000, "N"));
   sub->add_flag("--force", opt->force, "Write into a non-empty output directory");
 
   registry.add(sub, [opt] {
