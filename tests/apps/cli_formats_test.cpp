@@ -58,6 +58,26 @@ TEST(CliConvert, RefusesToOverwriteWithoutForce) {
   EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
 }
 
+TEST(CliConvert, KeepEveryThinsTheRealLogAndRejectsZero) {
+  TempDir tmp;
+  const CommandResult r =
+      runBioloc("convert radish " + dataPath("radish/freiburg-101-corrected.log.gz") +
+                " --output " + tmp.file("fr101") + " --keep-every 5");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("59 of 292 in the source"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 scan in 5 kept; 233 dropped"), std::string::npos) << r.output;
+  const auto meta = nlohmann::json::parse(readBytes(tmp.file("fr101/meta.json")));
+  EXPECT_EQ(meta.at("keep_every").get<int>(), 5);
+
+  for (const char* bad : {"0", "-1", "x"}) {
+    const CommandResult z =
+        runBioloc("convert radish " + dataPath("radish/freiburg-101-corrected.log.gz") +
+                  " --output " + tmp.file(std::string("bad") + bad) + " --keep-every " + bad);
+    EXPECT_EQ(z.exit_code, 2) << bad << ": " << z.output;
+    EXPECT_NE(z.output.find("--keep-every"), std::string::npos) << z.output;
+  }
+}
+
 TEST(CliMap, MapsTheSimulatedCaseFromTruePoses) {
   TempDir tmp;
   const CommandResult r = runBioloc("map --log " + dataPath("sim-maze-tracking/run.log") +
