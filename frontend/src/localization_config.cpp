@@ -101,6 +101,7 @@ void forEachMclField(MclParams& p, Visit&& visit) {
   visit("max_particles", p.max_particles);
   visit("kld_err", p.kld_err);
   visit("kld_z", p.kld_z);
+  visit("kld_predicted", p.kld_predicted);
   visit("z_hit", p.z_hit);
   visit("z_rand", p.z_rand);
   visit("sigma_hit", p.sigma_hit);

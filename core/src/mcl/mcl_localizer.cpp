@@ -175,16 +175,44 @@ void MclLocalizer::predict(const Pose2D& motion) {
   const std::size_t steps = mcl::motionSubsteps(motion, step_limit_);
   const mcl::OdometryIncrement inc = mcl::decomposeOdometry(mcl::motionFraction(motion, steps));
   const mcl::OdometryNoiseStd sd = mcl::odometryNoiseStd(inc, noise_);
-  forEachParticle(poses_.size(), [&](std::size_t i) {
+  const auto sample = [&](const Pose2D& from, std::size_t i) {
     const mcl::IndexDraws d = draws.at(i);
-    Pose2D pose = poses_[i];
+    Pose2D pose = from;
     for (std::size_t k = 0; k < steps; ++k) {
       const auto [n_rot1, n_trans] = d.normalPair(2 * k);
       const double n_rot2 = d.normal(2 * k + 1);
       pose = mcl::applyOdometrySample(pose, inc, sd, n_rot1, n_trans, n_rot2);
     }
-    poses_[i] = pose;
-  });
+    return pose;
+  };
+  const std::size_t n = poses_.size();
+  // Growing needs uniform weights (every particle an equal parent): right after a
+  // resampling or an initialisation.
+  const bool grow = params_.kld_predicted && weighings_since_resample_ == 0;
+  if (grow) next_poses_.assign(poses_.begin(), poses_.end());
+  forEachParticle(n, [&](std::size_t i) { poses_[i] = sample(poses_[i], i); });
+  if (grow) {
+    // Fox's KLD-sampling bounds the predicted set: a long motion spreads it over more
+    // bins, and the set grows (never shrinks here) until it exceeds their bound, each new
+    // particle a fresh sample from a parent taken in turn. AMCL only counts the bins of
+    // the resampled set, before the motion spreads it.
+    kld_bins_.clear();
+    for (const Pose2D& p : poses_) kld_bins_.insert(mcl::kldBinKey(p));
+    std::size_t bins_at_bound = 0;
+    std::size_t bound = 0;
+    while (poses_.size() < params_.max_particles) {
+      if (kld_bins_.size() != bins_at_bound) {
+        bins_at_bound = kld_bins_.size();
+        bound = mcl::kldSampleBound(bins_at_bound, params_.kld_err, params_.kld_z,
+                                    params_.min_particles, params_.max_particles);
+      }
+      if (poses_.size() > bound) break;
+      const std::size_t j = poses_.size();
+      poses_.push_back(sample(next_poses_[j % n], j));
+      kld_bins_.insert(mcl::kldBinKey(poses_.back()));
+    }
+    if (poses_.size() != n) resetToUniformWeights();
+  }
   estimate_stale_ = true;
 }
 

@@ -51,6 +51,7 @@ MclParams mclPreset(std::string_view name) {
     params.sensor_model = MclSensorModel::AmclCube;
     params.max_motion_step_d = 0.0;
     params.max_motion_step_a = 0.0;
+    params.kld_predicted = false;
     return params;
   }
   throw ConfigError("unknown MCL preset '" + std::string(name) +

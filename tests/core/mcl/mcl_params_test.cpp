@@ -20,6 +20,7 @@ TEST(MclParams, DefaultsAreNav2Amcl) {
   // Beyond nav2: long motions are sampled in arcs of at most 0.5 m and 0.5 rad.
   EXPECT_EQ(p.max_motion_step_d, 0.5);
   EXPECT_EQ(p.max_motion_step_a, 0.5);
+  EXPECT_FALSE(p.kld_predicted);  // AMCL: KLD on the resampled set only
   EXPECT_EQ(p.min_particles, 500u);
   EXPECT_EQ(p.max_particles, 2000u);
   EXPECT_EQ(p.kld_err, 0.05);
@@ -53,6 +54,7 @@ TEST(MclParams, Presets) {
   EXPECT_EQ(literal.sensor_model, MclSensorModel::AmclCube);
   EXPECT_EQ(literal.max_motion_step_d, 0.0);  // nav2 samples every motion in one step
   EXPECT_EQ(literal.max_motion_step_a, 0.0);
+  EXPECT_FALSE(literal.kld_predicted);
 
   for (std::string_view name : mclPresetNames()) {
     EXPECT_NO_THROW(validateMclParams(mclPreset(name)));

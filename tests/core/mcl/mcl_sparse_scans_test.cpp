@@ -9,10 +9,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <vector>
 
 #include <tbb/global_control.h>
+#include <tsl/robin_set.h>
 
+#include "bioloc/core/mcl/kld_sampling.hpp"
 #include "bioloc/core/mcl/mcl_localizer.hpp"
 #include "bioloc/core/mcl/odometry_motion_model.hpp"
 #include "core/mcl/synthetic_world.hpp"
@@ -240,6 +243,64 @@ TEST(MclSparseScans, ArcSamplingIsIdenticalForAnyThreadCount) {
     ASSERT_EQ(one[i].y, two[i].y) << i;
     ASSERT_EQ(one[i].theta, two[i].theta) << i;
   }
+}
+
+// Occupied KLD bins of the first `count` particles.
+std::size_t binsOf(std::span<const Pose2D> poses, std::size_t count) {
+  tsl::robin_set<std::uint64_t, mcl::KldBinHash> bins;
+  for (std::size_t i = 0; i < count; ++i) bins.insert(mcl::kldBinKey(poses[i]));
+  return bins.size();
+}
+
+// A filter converged on the true pose by short updates, so KLD has shrunk its set.
+void converge(MclLocalizer& mcl, const SyntheticWorld& world, Pose2D& truth) {
+  mcl.initializeGaussian(truth, 0.1, 0.05);
+  for (int k = 0; k < 6; ++k) {
+    const Pose2D motion{0.2, 0.0, 0.0};
+    truth = compose(truth, motion);
+    mcl.update(motion, castScan(world, truth, 91, 1.5 * kPi, 10.0));
+  }
+}
+
+TEST(MclSparseScans, KldBoundsThePredictedSetSoALongMotionGetsMoreParticles) {
+  const SyntheticWorld& world = mcl_test::asymmetricRoom();
+  MclParams params;
+  params.kld_predicted = true;
+  MclLocalizer mcl(world.field, world.free_mask, params);
+  Pose2D truth{1.0, 2.6, 0.0};
+  converge(mcl, world, truth);
+  const std::size_t converged = mcl.particleCount();
+  ASSERT_LT(converged, params.max_particles / 2);
+
+  mcl.predict({0.2, 0.0, 0.0});  // a short motion keeps the set within its bound
+  EXPECT_EQ(mcl.particleCount(), converged);
+
+  MclLocalizer far(world.field, world.free_mask, params);
+  Pose2D far_truth{1.0, 2.6, 0.0};
+  converge(far, world, far_truth);
+  ASSERT_EQ(far.particleCount(), converged);
+  far.predict({2.0, 0.0, 0.8});
+  const std::size_t n = far.particleCount();
+  EXPECT_GT(n, converged + 100);
+  // Fox's stopping rule: the first count that exceeds the bound of its own bins.
+  const auto bound = [&](std::size_t count) {
+    return mcl::kldSampleBound(binsOf(far.particles(), count), params.kld_err, params.kld_z,
+                               params.min_particles, params.max_particles);
+  };
+  EXPECT_TRUE(n == params.max_particles || n > bound(n)) << n;
+  EXPECT_LE(n - 1, bound(n - 1)) << n;
+  ASSERT_EQ(far.weights().size(), n);
+  for (const double w : far.weights()) ASSERT_DOUBLE_EQ(w, 1.0 / static_cast<double>(n));
+
+  // AMCL's rule: only resampling sizes the set.
+  MclParams amcl = params;
+  amcl.kld_predicted = false;
+  MclLocalizer fixed(world.field, world.free_mask, amcl);
+  Pose2D fixed_truth{1.0, 2.6, 0.0};
+  converge(fixed, world, fixed_truth);
+  const std::size_t before = fixed.particleCount();
+  fixed.predict({2.0, 0.0, 0.8});
+  EXPECT_EQ(fixed.particleCount(), before);
 }
 
 }  // namespace

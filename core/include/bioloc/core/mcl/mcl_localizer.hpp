@@ -70,7 +70,9 @@ class MclLocalizer : public Localizer {
   [[nodiscard]] PoseEstimate estimate() const override;
 
   /// @brief Motion step alone: every particle moves by its own sample of the odometry
-  /// motion model. Part of update(), public for benchmarks and custom drivers.
+  /// motion model (a long motion as a chain of arcs, MclParams::max_motion_step_d). With
+  /// kld_predicted and uniform weights the set then grows to the KLD bound of the bins it
+  /// occupies. Part of update(), public for benchmarks and custom drivers.
   void predict(const Pose2D& motion);
   /// @brief Sensor step alone: weights multiplied by the scan likelihood and normalised;
   /// updates the recovery averages. Returns false (and changes nothing) when the scan has

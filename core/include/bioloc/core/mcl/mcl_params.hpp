@@ -46,6 +46,11 @@ struct MclParams {
   /// [pf_z] upper standard normal quantile z_{1-δ}; 2.326 = quantile of 0.99
   /// (kldZFromProbability(0.99)). nav2 passes its 0.99 into the formula unconverted.
   double kld_z = 2.3263478740408408;
+  /// Also bound the predicted set, as Fox's KLD-sampling does: after a motion the set
+  /// grows (fresh samples from its particles in turn) until it exceeds the bound of the
+  /// bins it occupies, so a long motion gets more particles. false (default) = AMCL,
+  /// which counts only the bins of the resampled set, before the motion spreads it.
+  bool kld_predicted = false;
 
   double z_hit = 0.5;                ///< [z_hit] weight of the Gaussian hit component
   double z_rand = 0.5;               ///< [z_rand] weight of the uniform 1/range_max component
@@ -66,7 +71,8 @@ struct MclParams {
 
 /// @brief A named parameter set: "amcl" (the defaults), "augmented" (Augmented MCL
 /// recovery on, alpha_slow 0.001 / alpha_fast 0.1) or "amcl_literal" (nav2 reproduced
-/// bug for bug: kld_z 0.99, the cube sensor model, long motions sampled in one step).
+/// bug for bug: kld_z 0.99, the cube sensor model, long motions sampled in one step, KLD
+/// on the resampled set only).
 /// @throws ConfigError for an unknown name.
 [[nodiscard]] MclParams mclPreset(std::string_view name);
 
