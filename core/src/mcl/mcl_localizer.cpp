@@ -185,35 +185,38 @@ void MclLocalizer::predict(const Pose2D& motion) {
     }
     return pose;
   };
-  const std::size_t n = poses_.size();
   // Growing needs uniform weights (every particle an equal parent): right after a
   // resampling or an initialisation.
   const bool grow = params_.kld_predicted && weighings_since_resample_ == 0;
   if (grow) next_poses_.assign(poses_.begin(), poses_.end());
-  forEachParticle(n, [&](std::size_t i) { poses_[i] = sample(poses_[i], i); });
-  if (grow) {
-    // Fox's KLD-sampling bounds the predicted set: a long motion spreads it over more
-    // bins, and the set grows (never shrinks here) until it exceeds their bound, each new
-    // particle a fresh sample from a parent taken in turn. AMCL only counts the bins of
-    // the resampled set, before the motion spreads it.
-    kld_bins_.clear();
-    for (const Pose2D& p : poses_) kld_bins_.insert(mcl::kldBinKey(p));
-    std::size_t bins_at_bound = 0;
-    std::size_t bound = 0;
-    while (poses_.size() < params_.max_particles) {
-      if (kld_bins_.size() != bins_at_bound) {
-        bins_at_bound = kld_bins_.size();
-        bound = mcl::kldSampleBound(bins_at_bound, params_.kld_err, params_.kld_z,
-                                    params_.min_particles, params_.max_particles);
-      }
-      if (poses_.size() > bound) break;
-      const std::size_t j = poses_.size();
-      poses_.push_back(sample(next_poses_[j % n], j));
-      kld_bins_.insert(mcl::kldBinKey(poses_.back()));
-    }
-    if (poses_.size() != n) resetToUniformWeights();
-  }
+  forEachParticle(poses_.size(), [&](std::size_t i) { poses_[i] = sample(poses_[i], i); });
+  if (grow) growToPredictedBound(sample);
   estimate_stale_ = true;
+}
+
+template <typename Sample>
+void MclLocalizer::growToPredictedBound(const Sample& sample) {
+  // Fox's KLD-sampling bounds the predicted set: a long motion spreads it over more bins,
+  // and the set grows (never shrinks here) until it exceeds their bound, each new
+  // particle a fresh sample from a parent (next_poses_, the set before the motion) taken
+  // in turn. AMCL only counts the bins of the resampled set, before the motion spreads it.
+  const std::size_t n = poses_.size();
+  kld_bins_.clear();
+  for (const Pose2D& p : poses_) kld_bins_.insert(mcl::kldBinKey(p));
+  std::size_t bins_at_bound = 0;
+  std::size_t bound = 0;
+  while (poses_.size() < params_.max_particles) {
+    if (kld_bins_.size() != bins_at_bound) {
+      bins_at_bound = kld_bins_.size();
+      bound = mcl::kldSampleBound(bins_at_bound, params_.kld_err, params_.kld_z,
+                                  params_.min_particles, params_.max_particles);
+    }
+    if (poses_.size() > bound) break;
+    const std::size_t j = poses_.size();
+    poses_.push_back(sample(next_poses_[j % n], j));
+    kld_bins_.insert(mcl::kldBinKey(poses_.back()));
+  }
+  if (poses_.size() != n) resetToUniformWeights();
 }
 
 bool MclLocalizer::weigh(const LaserScan& scan) {

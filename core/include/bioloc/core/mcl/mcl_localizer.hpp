@@ -113,6 +113,10 @@ class MclLocalizer : public Localizer {
   void startNewBelief();
   void updateRecoveryAverages(double log_mean_likelihood);
   [[nodiscard]] std::size_t kldResampleSize(double recovery_probability, std::uint64_t epoch);
+  // kld_predicted: grows the just-predicted set to Fox's bound; sample(parent, index)
+  // draws one motion sample.
+  template <typename Sample>
+  void growToPredictedBound(const Sample& sample);
   void computeEstimate() const;
   [[nodiscard]] bool onTheMap(const Pose2D& pose) const;
   [[nodiscard]] bool anyParticleOnTheMap() const;
