@@ -95,10 +95,13 @@ void forEachMclField(MclParams& p, Visit&& visit) {
   visit("alpha2", p.alpha2);
   visit("alpha3", p.alpha3);
   visit("alpha4", p.alpha4);
+  visit("max_motion_step_d", p.max_motion_step_d);
+  visit("max_motion_step_a", p.max_motion_step_a);
   visit("min_particles", p.min_particles);
   visit("max_particles", p.max_particles);
   visit("kld_err", p.kld_err);
   visit("kld_z", p.kld_z);
+  visit("kld_predicted", p.kld_predicted);
   visit("z_hit", p.z_hit);
   visit("z_rand", p.z_rand);
   visit("sigma_hit", p.sigma_hit);

@@ -81,6 +81,7 @@ MclLocalizer::MclLocalizer(SharedLikelihoodGrid field, const Grid2D<std::uint8_t
                            const MclParams& params)
     : params_(validated(params)),
       noise_{params.alpha1, params.alpha2, params.alpha3, params.alpha4},
+      step_limit_{params.max_motion_step_d, params.max_motion_step_a},
       rng_(params.seed),
       sensor_(checkedField(field),
               {params.z_hit, params.z_rand, params.max_beams, params.sensor_model}),
@@ -169,15 +170,53 @@ void MclLocalizer::predict(const Pose2D& motion) {
     throw ConfigError("MCL odometry motion must be finite");
   }
   const mcl::StreamDraws draws = rng_.stream(epoch_++, RngStream::Motion);
-  const mcl::OdometryIncrement inc = mcl::decomposeOdometry(motion);
+  // A long motion (sparse scans) is sampled as a chain of shorter arcs; see
+  // MclParams::max_motion_step_d. One step (k = 1) is AMCL's model exactly.
+  const std::size_t steps = mcl::motionSubsteps(motion, step_limit_);
+  const mcl::OdometryIncrement inc = mcl::decomposeOdometry(mcl::motionFraction(motion, steps));
   const mcl::OdometryNoiseStd sd = mcl::odometryNoiseStd(inc, noise_);
-  forEachParticle(poses_.size(), [&](std::size_t i) {
+  const auto sample = [&](const Pose2D& from, std::size_t i) {
     const mcl::IndexDraws d = draws.at(i);
-    const auto [n_rot1, n_trans] = d.normalPair(0);
-    const double n_rot2 = d.normal(1);
-    poses_[i] = mcl::applyOdometrySample(poses_[i], inc, sd, n_rot1, n_trans, n_rot2);
-  });
+    Pose2D pose = from;
+    for (std::size_t k = 0; k < steps; ++k) {
+      const auto [n_rot1, n_trans] = d.normalPair(2 * k);
+      const double n_rot2 = d.normal(2 * k + 1);
+      pose = mcl::applyOdometrySample(pose, inc, sd, n_rot1, n_trans, n_rot2);
+    }
+    return pose;
+  };
+  // Growing needs uniform weights (every particle an equal parent): right after a
+  // resampling or an initialisation.
+  const bool grow = params_.kld_predicted && weighings_since_resample_ == 0;
+  if (grow) next_poses_.assign(poses_.begin(), poses_.end());
+  forEachParticle(poses_.size(), [&](std::size_t i) { poses_[i] = sample(poses_[i], i); });
+  if (grow) growToPredictedBound(sample);
   estimate_stale_ = true;
+}
+
+template <typename Sample>
+void MclLocalizer::growToPredictedBound(const Sample& sample) {
+  // Fox's KLD-sampling bounds the predicted set: a long motion spreads it over more bins,
+  // and the set grows (never shrinks here) until it exceeds their bound, each new
+  // particle a fresh sample from a parent (next_poses_, the set before the motion) taken
+  // in turn. AMCL only counts the bins of the resampled set, before the motion spreads it.
+  const std::size_t n = poses_.size();
+  kld_bins_.clear();
+  for (const Pose2D& p : poses_) kld_bins_.insert(mcl::kldBinKey(p));
+  std::size_t bins_at_bound = 0;
+  std::size_t bound = 0;
+  while (poses_.size() < params_.max_particles) {
+    if (kld_bins_.size() != bins_at_bound) {
+      bins_at_bound = kld_bins_.size();
+      bound = mcl::kldSampleBound(bins_at_bound, params_.kld_err, params_.kld_z,
+                                  params_.min_particles, params_.max_particles);
+    }
+    if (poses_.size() > bound) break;
+    const std::size_t j = poses_.size();
+    poses_.push_back(sample(next_poses_[j % n], j));
+    kld_bins_.insert(mcl::kldBinKey(poses_.back()));
+  }
+  if (poses_.size() != n) resetToUniformWeights();
 }
 
 bool MclLocalizer::weigh(const LaserScan& scan) {

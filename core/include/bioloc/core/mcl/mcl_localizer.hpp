@@ -70,7 +70,9 @@ class MclLocalizer : public Localizer {
   [[nodiscard]] PoseEstimate estimate() const override;
 
   /// @brief Motion step alone: every particle moves by its own sample of the odometry
-  /// motion model. Part of update(), public for benchmarks and custom drivers.
+  /// motion model (a long motion as a chain of arcs, MclParams::max_motion_step_d). With
+  /// kld_predicted and uniform weights the set then grows to the KLD bound of the bins it
+  /// occupies. Part of update(), public for benchmarks and custom drivers.
   void predict(const Pose2D& motion);
   /// @brief Sensor step alone: weights multiplied by the scan likelihood and normalised;
   /// updates the recovery averages. Returns false (and changes nothing) when the scan has
@@ -111,12 +113,17 @@ class MclLocalizer : public Localizer {
   void startNewBelief();
   void updateRecoveryAverages(double log_mean_likelihood);
   [[nodiscard]] std::size_t kldResampleSize(double recovery_probability, std::uint64_t epoch);
+  // kld_predicted: grows the just-predicted set to Fox's bound; sample(parent, index)
+  // draws one motion sample.
+  template <typename Sample>
+  void growToPredictedBound(const Sample& sample);
   void computeEstimate() const;
   [[nodiscard]] bool onTheMap(const Pose2D& pose) const;
   [[nodiscard]] bool anyParticleOnTheMap() const;
 
   MclParams params_;
   mcl::OdometryNoise noise_;
+  mcl::MotionStepLimit step_limit_;
   mcl::CounterRng rng_;
   mcl::LikelihoodFieldModel sensor_;
   mcl::FreeSpaceSampler free_space_;
