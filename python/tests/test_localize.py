@@ -59,6 +59,11 @@ def test_streaming_reproduces_localize_log(case_dir, meta, python_runs):
         poses.append(e.pose)
     assert isinstance(e, bioloc.Estimate)
     assert e.covariance.shape == (3, 3) and 0.0 <= e.confidence <= 1.0
+    # Tracked from a known start on a case without a kidnap: it says so (docs/CONFIDENCE.md).
+    assert e.status == "tracking" and e.hypothesis_count == 1
+    assert 0.9 <= e.fit <= 1.0
+    x, y, yaw, weight = e.hypotheses[0]
+    assert (x, y, yaw) == e.pose and 0.0 < weight <= 1.0
     ref = python_runs["posecell"]
     np.testing.assert_array_equal(np.array(poses), np.stack([ref["x"], ref["y"], ref["yaw"]], 1))
     np.testing.assert_array_equal(np.array([s["stamp"] for s in scans]), ref["stamp"])
