@@ -13,8 +13,7 @@ namespace bioloc {
 /// @brief `raw` (heaviest first) with every hypothesis that lies within merge_distance and
 /// merge_angle of a heavier one folded into it (weights add, the heavier pose stays):
 /// the fragments of one packet or cluster are one pose. Heaviest first again.
-[[nodiscard]] HypothesisList mergeHypotheses(const HypothesisList& raw,
-                                             const StatusParams& params);
+[[nodiscard]] HypothesisList mergeHypotheses(const HypothesisList& raw, const StatusParams& params);
 
 /// @brief Gives every estimate of one localizer its status, by the rules of
 /// docs/CONFIDENCE.md, from what any method can say: the hypotheses, the scan's fit at the
