@@ -48,7 +48,7 @@ void printStatusLine(const StatusReport& s) {
   std::printf("  status: %.1f%% tracking, %.1f%% confidently wrong",
               100.0 * shareOf(s, LocalizationStatus::Tracking), 100.0 * s.confidently_wrong);
   if (s.nees.mean_nees) {
-    std::printf(", NEES %.2f (3 expected), %.1f%% inside the 95%% ellipse", *s.nees.mean_nees,
+    std::printf(", NEES %.3g (3 expected), %.1f%% inside the 95%% ellipse", *s.nees.mean_nees,
                 100.0 * s.nees.coverage);
   }
   for (const KidnapDetection& k : s.kidnap_detection) {
