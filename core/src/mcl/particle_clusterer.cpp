@@ -58,19 +58,18 @@ PoseEstimate ParticleClusterer::heaviestCluster(std::span<const Pose2D> poses,
   const std::span<const std::uint32_t> kept = ranking_.kept();
   const auto weightOf = [&](std::size_t i) { return uniform ? 1.0 : weights[i]; };
   moments_.assign(kept.size(), detail::WeightedPoseMoments{});
-  std::vector<detail::WeightedPoseMoments>& moments = moments_;
   for (std::size_t i = 0; i < n; ++i) {
     const std::int32_t r = ranking_.rankOf(parent_[particle_bin_[i]]);
-    if (r >= 0) moments[static_cast<std::size_t>(r)].add(poses[i], weightOf(i));
+    if (r >= 0) moments_[static_cast<std::size_t>(r)].add(poses[i], weightOf(i));
   }
-  for (detail::WeightedPoseMoments& cluster : moments) (void)cluster.mean();
+  for (detail::WeightedPoseMoments& cluster : moments_) (void)cluster.mean();
   for (std::size_t i = 0; i < n; ++i) {
     const std::int32_t r = ranking_.rankOf(parent_[particle_bin_[i]]);
-    if (r >= 0) moments[static_cast<std::size_t>(r)].addDeviation(poses[i], weightOf(i));
+    if (r >= 0) moments_[static_cast<std::size_t>(r)].addDeviation(poses[i], weightOf(i));
   }
   for (std::size_t r = 0; r < kept.size(); ++r) {
     result.hypotheses.push_back(
-        {moments[r].mean(), moments[r].covariance(), root_weight_[kept[r]] / total});
+        {moments_[r].mean(), moments_[r].covariance(), root_weight_[kept[r]] / total});
   }
   result.pose = result.hypotheses.front().pose;
   result.covariance = result.hypotheses.front().covariance;

@@ -180,7 +180,6 @@ void PacketEstimator::summarize(const BrickField& field, PacketEstimate& out) {
   };
   ranking_.rank(mass_, HypothesisList::kCapacity, [](std::size_t) { return true; });
   moments_.assign(ranking_.kept().size(), detail::WeightedPoseMoments{});
-  std::vector<detail::WeightedPoseMoments>& moments = moments_;
   const auto rankOf = [&](std::int32_t m) {
     return ranking_.rankOf(static_cast<std::size_t>(component_[static_cast<std::size_t>(m)]));
   };
@@ -188,15 +187,15 @@ void PacketEstimator::summarize(const BrickField& field, PacketEstimate& out) {
     const std::int32_t r = rankOf(m);
     if (r < 0) continue;
     const Cell c = cellOf(m);
-    moments[static_cast<std::size_t>(r)].add(c.x, c.y, cos_[c.t], sin_[c.t], c.w);
+    moments_[static_cast<std::size_t>(r)].add(c.x, c.y, cos_[c.t], sin_[c.t], c.w);
     if (r == 0) ++out.packet_cells;
   }
-  for (detail::WeightedPoseMoments& packet : moments) (void)packet.mean();
+  for (detail::WeightedPoseMoments& packet : moments_) (void)packet.mean();
   for (const std::int32_t m : members_) {
     const std::int32_t r = rankOf(m);
     if (r < 0) continue;
     const Cell c = cellOf(m);
-    moments[static_cast<std::size_t>(r)].addDeviation({c.x, c.y, heading_[c.t]}, c.w);
+    moments_[static_cast<std::size_t>(r)].addDeviation({c.x, c.y, heading_[c.t]}, c.w);
   }
   const double total = field.sum();
   // One cell's own spread (k² / 12), so that a single-cell packet is not certain.
@@ -204,7 +203,7 @@ void PacketEstimator::summarize(const BrickField& field, PacketEstimate& out) {
                                       g.cell_size_xy * g.cell_size_xy / 12.0,
                                       g.cell_size_theta * g.cell_size_theta / 12.0);
   out.heaviest.clear();
-  for (detail::WeightedPoseMoments& packet : moments) {
+  for (detail::WeightedPoseMoments& packet : moments_) {
     Hypothesis h;
     h.pose = packet.mean();
     h.covariance = packet.covariance();
