@@ -50,6 +50,17 @@ class Case:
         return out
 
 
+def expected_cost(case: Case) -> int:
+    """A run's length, up to a factor, before it runs: the bytes of the case's log, as
+    uncompressed. A gzip file's last 4 bytes hold that size modulo 2^32 (RFC 1952)."""
+    size = case.log.stat().st_size
+    if case.log.suffix != ".gz" or size < 18:
+        return size
+    with case.log.open("rb") as f:
+        f.seek(-4, os.SEEK_END)
+        return int.from_bytes(f.read(4), "little")
+
+
 def map_image(map_yaml: Path) -> Path:
     """The image file a ROS map YAML names (relative to the YAML)."""
     import yaml

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .atomic import Journal, read_journal, write_atomically
-from .cases import Case, prepare_cases
+from .cases import Case, expected_cost, prepare_cases
 from .plan import Plan, PlannedRun, make_plan
 from .spec import load_spec
 from .table import without_cost, write_table
@@ -239,10 +239,12 @@ def _execute(plan: Plan, pending: list[PlannedRun], evaluation: dict, output: Pa
             return shipped[d]
 
         def submit(run: PlannedRun, task: dict, attempt: int):
-            # Higher priority first: the workers take the runs in spec order.
+            # Higher priority first: the longest logs start first, so that the study does
+            # not end on one long run while the other workers idle. Equal priorities run in
+            # submission order, which is the spec order. The table is in spec order anyway.
             f = client.submit(execute, task, case_data(run), pure=False,
                               key=f"bioloc-run-{run.run_id}-{os.getpid()}-{time.time_ns()}",
-                              priority=-run.index)
+                              priority=expected_cost(run.case))
             futures[f] = (task, run, attempt)
             return f
 
