@@ -18,17 +18,32 @@
 namespace bioloc::cli {
 namespace {
 
+/// Where a conversion writes: both subcommands take --output and --force alike.
+struct ConversionOutput {
+  std::string path;
+  bool force = false;
+
+  void addOptions(CLI::App* sub, const std::string& help) {
+    sub->add_option("--output", path, help)->required();
+    sub->add_flag("--force", force, "Write into a non-empty output directory");
+  }
+  /// Claims the output as a case directory, refused if it holds files and --force is not
+  /// given; checked before any conversion work.
+  void claimDirectory(CommandFiles& files) const {
+    files.outputDirectory(path);
+    io::refuseNonEmptyDirectory(path, force, "--force");
+  }
+};
+
 struct ConvertOptions {
   std::string log;
-  std::string output;
-  bool force = false;
+  ConversionOutput output;
   RadishConversionParams params;
 };
 
 struct ConvertBagOptions {
   BagOptions bag;
-  std::string output;
-  bool force = false;
+  ConversionOutput output;
 };
 
 void registerConvertBag(CLI::App* convert, CommandRegistry& registry) {
@@ -49,22 +64,20 @@ void registerConvertBag(CLI::App* convert, CommandRegistry& registry) {
       "  bioloc convert bag run.bag --cloud-topic /velodyne_points --cloud-z-min 0.2 \\\n"
       "         --cloud-z-max 1.8 --odom-frame odom --base-frame base_link --output cases/run");
   sub->add_option("bag", opt->bag.bag, "ROS 1 bag (.bag)")->required()->check(CLI::ExistingFile);
-  sub->add_option("--output", opt->output, "CARMEN log (.log, .clf, .gz) or case directory")
-      ->required();
+  opt->output.addOptions(sub, "CARMEN log (.log, .clf, .gz) or case directory");
   addBagSourceOptions(sub, opt->bag);
-  sub->add_flag("--force", opt->force, "Write into a non-empty output directory");
   registry.add(sub, [opt] {
     const BagSource source = opt->bag.checkedSource();
     CommandFiles files;
     files.input(opt->bag.bag);
-    if (isCarmenLogPath(opt->output)) {
-      files.output(opt->output);
+    const std::string& output = opt->output.path;
+    if (isCarmenLogPath(output)) {
+      files.output(output);
     } else {
-      files.outputDirectory(opt->output);
-      io::refuseNonEmptyDirectory(opt->output, opt->force, "--force");
+      opt->output.claimDirectory(files);
     }
-    const BagConversionReport r = convertBag(opt->bag.bag, source, opt->output);
-    std::printf("%s %s\n", r.case_directory ? "case" : "log", opt->output.c_str());
+    const BagConversionReport r = convertBag(opt->bag.bag, source, output);
+    std::printf("%s %s\n", r.case_directory ? "case" : "log", output.c_str());
     std::printf("  scans       %zu of %zu paired with odometry, over %.1f s\n", r.bag.scans,
                 r.bag.scan_messages, r.duration);
     std::printf("  odometry    %zu ODOM lines\n", r.odometry_lines);
@@ -79,13 +92,72 @@ void registerConvertBag(CLI::App* convert, CommandRegistry& registry) {
   });
 }
 
-}  // namespace
+void addRadishOptions(CLI::App* sub, ConvertOptions& opt) {
+  sub->add_option("log", opt.log, "Corrected CARMEN log (.log, .clf or .gz)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  opt.output.addOptions(sub, "Case directory to write");
+  sub->add_option("--kidnap", opt.params.kidnaps, "Number of artificial kidnaps to splice in")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 10));
+  sub->add_option("--kidnap-first", opt.params.first_kidnap_time,
+                  "Seconds after the start of the first kidnap")
+      ->capture_default_str()
+      ->check(nonNegativeNumber());
+  sub->add_option("--kidnap-spacing", opt.params.kidnap_spacing, "Seconds between kidnaps")
+      ->capture_default_str()
+      ->check(positiveNumber());
+  sub->add_option("--resolution", opt.params.mapping.resolution, "Map resolution, m/cell")
+      ->capture_default_str()
+      ->check(positiveNumber());
+  sub->add_option("--max-range", opt.params.mapping.max_range,
+                  "Readings longer than this (m) are not used for mapping")
+      ->capture_default_str()
+      ->check(positiveNumber());
+  sub->add_option("--source", opt.params.source_name,
+                  "Name of the data set for meta.json, e.g. \"Radish, Freiburg building 079\"");
+  sub->add_flag("--gzip", opt.params.compress_log, "Write run.log.gz instead of run.log");
+  sub->add_flag("!--keep-reverse-sign", opt.params.repair_reverse_motion,
+                "Keep odometry increments as logged even where the corrected path backs up\n"
+                "and the odometry does not (by default their translation is mirrored)");
+  sub->add_option("--keep-every", opt.params.keep_every,
+                  "Keep every Nth laser scan (odometry all kept; the map still uses every\n"
+                  "scan): a sparse-scan case with large odometry steps between scans")
+      ->capture_default_str()
+      ->check(wholeNumberIn(1, 1000000, "N"));
+}
 
-void registerConvert(CLI::App& app, CommandRegistry& registry) {
-  CLI::App* convert = app.add_subcommand(
-      "convert",
-      "Turn recorded data sets into bioloc case directories (`convert radish`, `convert bag`)");
-  convert->require_subcommand(1);
+void printRadishReport(const RadishConversionReport& r, const std::string& output,
+                       const RadishConversionParams& params) {
+  std::printf("case %s\n", output.c_str());
+  std::printf("  scans       %zu of %zu in the source, %zu ODOM lines\n", r.output_scans,
+              r.source_scans, r.output_odometry);
+  std::printf("  duration    %.1f s, ground truth travels %.1f m\n", r.duration, r.path_length);
+  std::printf("  map         %d x %d cells at %.3f m\n", r.map_width, r.map_height,
+              params.mapping.resolution);
+  std::printf("  timestamps  %s\n", r.timestamp_note.c_str());
+  std::printf("  truth       %.2f%% of scans on free cells\n", 100.0 * r.truth_in_free_fraction);
+  if (params.kidnaps == 0) {
+    std::printf("  odometry    drifts %.2f m from the truth by the end (max %.2f m)\n",
+                r.odometry_drift_final, r.odometry_drift_max);
+  }
+  if (r.dropped_scans > 0) {
+    std::printf(
+        "  thinned     1 scan in %zu kept; %zu dropped, their odometry kept as ODOM lines\n",
+        params.keep_every, r.dropped_scans);
+  }
+  if (r.reverse_steps_repaired > 0) {
+    std::printf(
+        "  reversing   %zu odometry steps mirrored: the log drops the sign of reverse "
+        "motion\n",
+        r.reverse_steps_repaired);
+  }
+  for (std::size_t k = 0; k < r.kidnap_stamps.size(); ++k) {
+    std::printf("  kidnap      at %.2f s, %.2f m\n", r.kidnap_stamps[k], r.kidnap_distances[k]);
+  }
+}
+
+void registerConvertRadish(CLI::App* convert, CommandRegistry& registry) {
   auto opt = std::make_shared<ConvertOptions>();
   CLI::App* sub = convert->add_subcommand(
       "radish", "Convert a SLAM-corrected Radish log into a case directory");
@@ -105,74 +177,25 @@ void registerConvert(CLI::App& app, CommandRegistry& registry) {
       "         --source \"Radish, Freiburg building 079\"\n"
       "  bioloc convert radish freiburg-101-corrected.log.gz --output cases/fr101-sparse \\\n"
       "         --keep-every 5");
-  sub->add_option("log", opt->log, "Corrected CARMEN log (.log, .clf or .gz)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  sub->add_option("--output", opt->output, "Case directory to write")->required();
-  sub->add_option("--kidnap", opt->params.kidnaps, "Number of artificial kidnaps to splice in")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 10));
-  sub->add_option("--kidnap-first", opt->params.first_kidnap_time,
-                  "Seconds after the start of the first kidnap")
-      ->capture_default_str()
-      ->check(nonNegativeNumber());
-  sub->add_option("--kidnap-spacing", opt->params.kidnap_spacing, "Seconds between kidnaps")
-      ->capture_default_str()
-      ->check(positiveNumber());
-  sub->add_option("--resolution", opt->params.mapping.resolution, "Map resolution, m/cell")
-      ->capture_default_str()
-      ->check(positiveNumber());
-  sub->add_option("--max-range", opt->params.mapping.max_range,
-                  "Readings longer than this (m) are not used for mapping")
-      ->capture_default_str()
-      ->check(positiveNumber());
-  sub->add_option("--source", opt->params.source_name,
-                  "Name of the data set for meta.json, e.g. \"Radish, Freiburg building 079\"");
-  sub->add_flag("--gzip", opt->params.compress_log, "Write run.log.gz instead of run.log");
-  sub->add_flag("!--keep-reverse-sign", opt->params.repair_reverse_motion,
-                "Keep odometry increments as logged even where the corrected path backs up\n"
-                "and the odometry does not (by default their translation is mirrored)");
-  sub->add_option("--keep-every", opt->params.keep_every,
-                  "Keep every Nth laser scan (odometry all kept; the map still uses every\n"
-                  "scan): a sparse-scan case with large odometry steps between scans")
-      ->capture_default_str()
-      ->check(wholeNumberIn(1, 1000000, "N"));
-  sub->add_flag("--force", opt->force, "Write into a non-empty output directory");
-
+  addRadishOptions(sub, *opt);
   registry.add(sub, [opt] {
     CommandFiles files;
     files.input(opt->log);
-    files.outputDirectory(opt->output);
-    io::refuseNonEmptyDirectory(opt->output, opt->force, "--force");
-    const RadishConversionReport r = convertRadish(opt->log, opt->output, opt->params);
-    std::printf("case %s\n", opt->output.c_str());
-    std::printf("  scans       %zu of %zu in the source, %zu ODOM lines\n", r.output_scans,
-                r.source_scans, r.output_odometry);
-    std::printf("  duration    %.1f s, ground truth travels %.1f m\n", r.duration, r.path_length);
-    std::printf("  map         %d x %d cells at %.3f m\n", r.map_width, r.map_height,
-                opt->params.mapping.resolution);
-    std::printf("  timestamps  %s\n", r.timestamp_note.c_str());
-    std::printf("  truth       %.2f%% of scans on free cells\n", 100.0 * r.truth_in_free_fraction);
-    if (opt->params.kidnaps == 0) {
-      std::printf("  odometry    drifts %.2f m from the truth by the end (max %.2f m)\n",
-                  r.odometry_drift_final, r.odometry_drift_max);
-    }
-    if (r.dropped_scans > 0) {
-      std::printf(
-          "  thinned     1 scan in %zu kept; %zu dropped, their odometry kept as ODOM lines\n",
-          opt->params.keep_every, r.dropped_scans);
-    }
-    if (r.reverse_steps_repaired > 0) {
-      std::printf(
-          "  reversing   %zu odometry steps mirrored: the log drops the sign of reverse "
-          "motion\n",
-          r.reverse_steps_repaired);
-    }
-    for (std::size_t k = 0; k < r.kidnap_stamps.size(); ++k) {
-      std::printf("  kidnap      at %.2f s, %.2f m\n", r.kidnap_stamps[k], r.kidnap_distances[k]);
-    }
+    opt->output.claimDirectory(files);
+    const RadishConversionReport r = convertRadish(opt->log, opt->output.path, opt->params);
+    printRadishReport(r, opt->output.path, opt->params);
     return 0;
   });
+}
+
+}  // namespace
+
+void registerConvert(CLI::App& app, CommandRegistry& registry) {
+  CLI::App* convert = app.add_subcommand(
+      "convert",
+      "Turn recorded data sets into bioloc case directories (`convert radish`, `convert bag`)");
+  convert->require_subcommand(1);
+  registerConvertRadish(convert, registry);
   registerConvertBag(convert, registry);
 }
 

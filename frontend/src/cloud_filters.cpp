@@ -93,49 +93,62 @@ Cloud3D removeGround(const Cloud3D& cloud, const GroundRemovalParams& params,
   return kept;
 }
 
-Cloud3D voxelDownsample(const Cloud3D& cloud, double leaf_size) {
-  if (!(leaf_size > 0.0 && std::isfinite(leaf_size))) {
-    throw ConfigError("the voxel size must be a positive number of metres");
-  }
-  // PCL's VoxelGrid rule (cubes at multiples of the leaf, one centroid each, in the order
-  // of the cubes' linear index), with 64-bit keys so no extent overflows them.
-  const auto inverse = static_cast<float>(1.0 / leaf_size);
-  const auto cellOf = [inverse](float v) {
+namespace {
+
+using CubeIndex = Eigen::Matrix<std::int64_t, 3, 1>;
+
+/// The cubes of side 1/inverse that a cloud's finite points fall in: the index range and
+/// which points are finite.
+struct CubeBounds {
+  float inverse = 0.0F;
+  CubeIndex low = CubeIndex::Constant(INT64_MAX);
+  CubeIndex high = CubeIndex::Constant(INT64_MIN);
+  std::vector<std::size_t> finite;
+
+  [[nodiscard]] std::int64_t cellOf(float v) const {
     const float cell = std::floor(v * inverse);
     // A cube index beyond ±2^62 cannot be keyed (and the cast would be undefined).
     if (!(std::abs(cell) < 4.6e18f)) {
       throw ConfigError("the voxel size is too small for the cloud's extent");
     }
     return static_cast<std::int64_t>(cell);
-  };
-  Eigen::Matrix<std::int64_t, 3, 1> low = Eigen::Matrix<std::int64_t, 3, 1>::Constant(INT64_MAX);
-  Eigen::Matrix<std::int64_t, 3, 1> high = Eigen::Matrix<std::int64_t, 3, 1>::Constant(INT64_MIN);
-  std::vector<std::size_t> finite;
-  finite.reserve(cloud.size());
+  }
+  [[nodiscard]] CubeIndex span() const { return high - low + CubeIndex::Ones(); }
+  /// The cube's linear index: x fastest, as PCL's VoxelGrid orders them.
+  [[nodiscard]] std::int64_t keyOf(const Eigen::Vector3f& p) const {
+    const CubeIndex s = span();
+    return (cellOf(p.x()) - low[0]) + (cellOf(p.y()) - low[1]) * s[0] +
+           (cellOf(p.z()) - low[2]) * s[0] * s[1];
+  }
+};
+
+CubeBounds cubeBounds(const Cloud3D& cloud, double leaf_size) {
+  CubeBounds b;
+  b.inverse = static_cast<float>(1.0 / leaf_size);
+  b.finite.reserve(cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3f& p = cloud[i];
     if (!p.allFinite()) continue;
-    finite.push_back(i);
+    b.finite.push_back(i);
     for (int a = 0; a < 3; ++a) {
-      low[a] = std::min(low[a], cellOf(p[a]));
-      high[a] = std::max(high[a], cellOf(p[a]));
+      b.low[a] = std::min(b.low[a], b.cellOf(p[a]));
+      b.high[a] = std::max(b.high[a], b.cellOf(p[a]));
     }
   }
-  if (finite.empty()) return {};
-  const Eigen::Matrix<std::int64_t, 3, 1> span =
-      high - low + Eigen::Matrix<std::int64_t, 3, 1>::Ones();
+  if (b.finite.empty()) return b;
+  const CubeIndex span = b.span();
   if (static_cast<double>(span[0]) * static_cast<double>(span[1]) * static_cast<double>(span[2]) >
       9.0e18) {
     throw ConfigError("the voxel size is too small for the cloud's extent");
   }
+  return b;
+}
+
+/// One centroid per occupied cube, in the cubes' linear order.
+Cloud3D cubeCentroids(const Cloud3D& cloud, const CubeBounds& bounds) {
   std::vector<std::pair<std::int64_t, std::size_t>> keyed;  // (cube index, point index)
-  keyed.reserve(finite.size());
-  for (const std::size_t i : finite) {
-    const Eigen::Vector3f& p = cloud[i];
-    const std::int64_t key = (cellOf(p.x()) - low[0]) + (cellOf(p.y()) - low[1]) * span[0] +
-                             (cellOf(p.z()) - low[2]) * span[0] * span[1];
-    keyed.emplace_back(key, i);
-  }
+  keyed.reserve(bounds.finite.size());
+  for (const std::size_t i : bounds.finite) keyed.emplace_back(bounds.keyOf(cloud[i]), i);
   std::sort(keyed.begin(), keyed.end());  // ties by point index: deterministic sums
   Cloud3D out;
   for (std::size_t first = 0; first < keyed.size();) {
@@ -149,6 +162,19 @@ Cloud3D voxelDownsample(const Cloud3D& cloud, double leaf_size) {
     first = last;
   }
   return out;
+}
+
+}  // namespace
+
+Cloud3D voxelDownsample(const Cloud3D& cloud, double leaf_size) {
+  if (!(leaf_size > 0.0 && std::isfinite(leaf_size))) {
+    throw ConfigError("the voxel size must be a positive number of metres");
+  }
+  // PCL's VoxelGrid rule (cubes at multiples of the leaf, one centroid each, in the order
+  // of the cubes' linear index), with 64-bit keys so no extent overflows them.
+  const CubeBounds bounds = cubeBounds(cloud, leaf_size);
+  if (bounds.finite.empty()) return {};
+  return cubeCentroids(cloud, bounds);
 }
 
 }  // namespace bioloc

@@ -26,21 +26,6 @@ void checkBinning(const ScanBinning& b) {
   }
 }
 
-void checkProjection(const CloudProjectionParams& p) {
-  const PoseRPY& m = p.mount;
-  for (const double v : {m.x, m.y, m.z, m.roll, m.pitch, m.yaw}) {
-    if (!std::isfinite(v)) throw ConfigError("the sensor mount pose must be finite");
-  }
-  if (!(std::isfinite(p.z_min) && std::isfinite(p.z_max) && p.z_min <= p.z_max)) {
-    throw ConfigError("the height band must satisfy z_min <= z_max (finite metres)");
-  }
-  if (!(p.voxel_size >= 0.0 && std::isfinite(p.voxel_size))) {
-    throw ConfigError("the voxel size must be 0 (off) or a positive number of metres");
-  }
-  checkBinning(p.binning);
-  if (p.z_reference == ZReference::Ground) checkLocalGroundParams(p.local_ground);
-}
-
 bool isFinite(const Eigen::Vector3f& p) {
   return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
 }
@@ -74,6 +59,21 @@ class BinEdges {
 };
 
 }  // namespace
+
+void checkProjection(const CloudProjectionParams& p) {
+  const PoseRPY& m = p.mount;
+  for (const double v : {m.x, m.y, m.z, m.roll, m.pitch, m.yaw}) {
+    if (!std::isfinite(v)) throw ConfigError("the sensor mount pose must be finite");
+  }
+  if (!(std::isfinite(p.z_min) && std::isfinite(p.z_max) && p.z_min <= p.z_max)) {
+    throw ConfigError("the height band must satisfy z_min <= z_max (finite metres)");
+  }
+  if (!(p.voxel_size >= 0.0 && std::isfinite(p.voxel_size))) {
+    throw ConfigError("the voxel size must be 0 (off) or a positive number of metres");
+  }
+  checkBinning(p.binning);
+  if (p.z_reference == ZReference::Ground) checkLocalGroundParams(p.local_ground);
+}
 
 LaserScan binPoints(const Cloud3D& points, const ScanBinning& binning, ProjectionStats* stats) {
   checkBinning(binning);

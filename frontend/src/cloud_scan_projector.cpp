@@ -3,9 +3,9 @@
 namespace bioloc {
 
 CloudScanProjector::CloudScanProjector(const CloudProjectionParams& params) : params_(params) {
-  // An empty cloud runs every parameter check of the projection itself, so the projector
-  // and `project-scan` can never disagree on what is valid.
-  (void)projectCloud(Cloud3D{}, params_);
+  // projectCloud() runs the same check on every cloud: the projector and `project-scan`
+  // cannot disagree on what is valid.
+  checkProjection(params_);
 }
 
 LaserScan CloudScanProjector::project(const Cloud3D& cloud, double stamp) {

@@ -69,6 +69,11 @@ struct ProjectionStats {
 LaserScan binPoints(const Cloud3D& points, const ScanBinning& binning,
                     ProjectionStats* stats = nullptr);
 
+/// @brief Checks every option of a projection (mount, height band, voxel size, binning,
+/// local ground) without projecting anything.
+/// @throws ConfigError naming the first bad option.
+void checkProjection(const CloudProjectionParams& params);
+
 /// @brief Projects a cloud given in the sensor frame: mount transform, drop non-finite
 /// points, the local ground (ZReference::Ground, from all these points), optional ground
 /// removal, height band, optional voxel grid, then binPoints.
