@@ -47,37 +47,53 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 bound=()
 if [ -n "${BIOLOC_FUZZ_RUNS:-}" ]; then bound=(-runs="$BIOLOC_FUZZ_RUNS" -seed=1); fi
 
-status=0
-summary=()
-for target in "${targets[@]}"; do
-  binary="build-fuzz/tests/fuzz/$target"
-  seeds="tests/fuzz/corpus/$target"
-  if [ ! -x "$binary" ]; then
-    echo "fuzz.sh: no fuzz target '$target' ($binary)" >&2
-    exit 2
-  fi
-  corpus="$work/$target"
-  artifacts="build-fuzz/artifacts/$target"
+# One target: its run, its report on failure, and its summary line in $work/$target.summary.
+fuzz_target() {
+  local target=$1
+  local binary="build-fuzz/tests/fuzz/$target"
+  local seeds="tests/fuzz/corpus/$target"
+  local corpus="$work/$target"
+  local artifacts="build-fuzz/artifacts/$target"
+  local log="$work/$target.log"
+  local result=ok status=0
   mkdir -p "$corpus" "$artifacts"
   if [ -d "$seeds" ]; then cp -r "$seeds/." "$corpus/"; fi
   echo "== $target: ${seconds} s from $(find "$corpus" -type f | wc -l) seeds"
-  log="$work/$target.log"
-  if "$binary" "$corpus" -max_total_time="$seconds" "${bound[@]}" -timeout=10 -rss_limit_mb=2048 \
-      -max_len=8192 -print_final_stats=1 -artifact_prefix="$artifacts/" > "$log" 2>&1; then
-    result=ok
-  else
+  if ! "$binary" "$corpus" -max_total_time="$seconds" "${bound[@]}" -timeout=10 \
+    -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 -artifact_prefix="$artifacts/" \
+    > "$log" 2>&1; then
     result=FAILED
     status=1
     # The report: the sanitizer or libFuzzer message and the saved input.
     grep -E -A40 "ERROR:|runtime error|fuzz invariant|deadly signal|Test unit written" "$log" |
-      head -80 >&2 || tail -40 "$log" >&2
+      head -80 || tail -40 "$log"
   fi
+  local runs cov
   runs=$(grep -Eo "stat::number_of_executed_units: [0-9]+" "$log" | grep -Eo "[0-9]+$" || echo "?")
   cov=$(grep -Eo "cov: [0-9]+" "$log" | tail -1 | grep -Eo "[0-9]+" || echo "?")
-  summary+=("$(printf '%-28s %-7s %12s executions  %6s edges' "$target" "$result" "$runs" "$cov")")
+  printf '%-28s %-7s %12s executions  %6s edges\n' "$target" "$result" "$runs" "$cov" \
+    > "$work/$target.summary"
+  return "$status"
+}
+
+for target in "${targets[@]}"; do
+  if [ ! -x "build-fuzz/tests/fuzz/$target" ]; then
+    echo "fuzz.sh: no fuzz target '$target' (build-fuzz/tests/fuzz/$target)" >&2
+    exit 2
+  fi
 done
+
+# The targets run side by side, one per core: each is a single-threaded process.
+# shellcheck source=scripts/job_pool.sh
+source scripts/job_pool.sh
+pool_start "$(nproc)"
+for target in "${targets[@]}"; do
+  pool_add "$target" "$work/$target.out" fuzz_target "$target"
+done
+status=0
+pool_wait || status=1
 
 echo
 echo "fuzz.sh: ${seconds} s per target"
-printf '%s\n' "${summary[@]}"
+for target in "${targets[@]}"; do cat "$work/$target.summary" 2> /dev/null || echo "$target lost"; done
 exit $status

@@ -19,6 +19,8 @@ esac
 
 bash scripts/bootstrap.sh
 jobs=$(nproc)
+# shellcheck source=scripts/job_pool.sh
+source scripts/job_pool.sh
 
 # Every library suite; test_sim and test_apps (the simulator and the CLI end to end) add
 # build time but no code paths the library suites do not reach.
@@ -32,12 +34,15 @@ run_asan() {
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   cmake --preset asan > /dev/null
   cmake --build --preset asan -j"$jobs" --target "${asan_suites[@]}"
+  # The suites run side by side ($jobs at a time), longest first (the order above).
+  mkdir -p build-asan/logs
+  pool_start "$jobs"
   for suite in "${asan_suites[@]}"; do
     binary="build-asan/tests/$suite"
     [ -x "$binary" ] || continue
-    echo "-- $suite"
-    "$binary" --gtest_brief=1
+    pool_add "$suite" "build-asan/logs/$suite.log" "$binary" --gtest_brief=1
   done
+  pool_wait
 }
 
 # The TBB code paths: both localizers, the driver and the fault-injection suite. The
@@ -60,15 +65,17 @@ run_tsan() {
     fi
     echo "-- tsan_canary $mode: race reported, as it must be"
   done
+  mkdir -p build-tsan/logs
+  pool_start "$jobs"
   for suite in "${tsan_suites[@]}"; do
     binary="build-tsan/tests/$suite"
     [ -x "$binary" ] || continue  # a suite without sources is not built
-    echo "-- $suite"
     # The large-map budget test is skipped under TSan (memory x5-10); fork() in a
     # multi-threaded TSan process is unsupported, so the killed-writer test is skipped too.
-    "$binary" --gtest_brief=1 \
+    pool_add "$suite" "build-tsan/logs/$suite.log" "$binary" --gtest_brief=1 \
       --gtest_filter="-LargeMap.*:AtomicOutput.KilledWriterLeavesNoTruncatedTrajectory"
   done
+  pool_wait
 }
 
 start=$SECONDS
