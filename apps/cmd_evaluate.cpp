@@ -54,24 +54,6 @@ void printStatistics(const char* label, const ErrorStatistics& s) {
               100.0 * s.frac_below_thr);
 }
 
-// The status rows pair one to one with the estimate's poses: row i is line i + 2.
-void checkStatusPairing(const EvaluateOptions& o, const EvaluateInputs& in) {
-  const std::vector<StatusRecord>& rows = in.status->statuses;
-  const std::optional<std::size_t> mismatch = firstStatusMismatch(in.estimate, rows);
-  if (!mismatch) return;
-  if (*mismatch < rows.size() && *mismatch < in.estimate.size()) {
-    throw InputError(o.status, *mismatch + 2,
-                     "stamp " + std::to_string(rows[*mismatch].stamp) +
-                         " is not the stamp of the estimate's pose " +
-                         std::to_string(*mismatch + 1) + " (" +
-                         std::to_string(in.estimate[*mismatch].stamp) +
-                         "): the status file must have one row per pose of " + o.estimate);
-  }
-  throw InputError(o.status, "has " + std::to_string(rows.size()) + " rows but " + o.estimate +
-                                 " has " + std::to_string(in.estimate.size()) +
-                                 " poses: the status file must have one row per pose");
-}
-
 EvaluateInputs readInputs(const EvaluateOptions& o) {
   EvaluateInputs in;
   in.estimate = readTum(o.estimate);
@@ -89,7 +71,7 @@ EvaluateInputs readInputs(const EvaluateOptions& o) {
   status.kidnaps = in.kidnaps;
   status.cue_visible = std::move(cue);
   in.status = std::move(status);
-  checkStatusPairing(o, in);
+  checkStatusPairing(in.estimate, o.estimate, in.status->statuses, o.status);
   return in;
 }
 

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "bioloc/core/error.hpp"
+#include "bioloc/core/status_evaluation.hpp"
 #include "bioloc/io/output_file.hpp"
 #include "line_source.hpp"
 #include "text_fields.hpp"
@@ -245,6 +246,23 @@ std::vector<HypothesisRecord> readHypothesesCsv(const std::filesystem::path& pat
                 records.push_back(h);
               });
   return records;
+}
+
+void checkStatusPairing(const Trajectory& estimate, const std::string& estimate_name,
+                        const std::vector<StatusRecord>& rows, const std::string& status_path) {
+  const std::optional<std::size_t> mismatch = firstStatusMismatch(estimate, rows);
+  if (!mismatch) return;
+  if (*mismatch < rows.size() && *mismatch < estimate.size()) {
+    throw InputError(status_path, *mismatch + 2,
+                     "stamp " + std::to_string(rows[*mismatch].stamp) +
+                         " is not the stamp of the estimate's pose " +
+                         std::to_string(*mismatch + 1) + " (" +
+                         std::to_string(estimate[*mismatch].stamp) +
+                         "): the status file must have one row per pose of " + estimate_name);
+  }
+  throw InputError(status_path, "has " + std::to_string(rows.size()) + " rows but " +
+                                    estimate_name + " has " + std::to_string(estimate.size()) +
+                                    " poses: the status file must have one row per pose");
 }
 
 }  // namespace bioloc

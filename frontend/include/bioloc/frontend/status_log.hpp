@@ -1,9 +1,11 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "bioloc/core/status_record.hpp"
+#include "bioloc/core/trajectory.hpp"
 
 namespace bioloc {
 
@@ -30,6 +32,13 @@ void writeStatusCsv(const std::filesystem::path& path, const std::vector<StatusR
 /// is not positive semi-definite, a hypotheses count that is not a non-negative integer or
 /// a stamp lower than the previous row's.
 std::vector<StatusRecord> readStatusCsv(const std::filesystem::path& path);
+
+/// @brief Checks that a status file's rows pair one to one with the estimate's poses, as
+/// `localize --status` writes them: row i (line i + 2) has the stamp of pose i.
+/// @param estimate_name the estimate's file, for the message.
+/// @throws InputError naming the status file and the first row that does not pair.
+void checkStatusPairing(const Trajectory& estimate, const std::string& estimate_name,
+                        const std::vector<StatusRecord>& rows, const std::string& status_path);
 
 /// @brief Writes a hypotheses file atomically: the header kHypothesesCsvHeader, then per
 /// pose stamp its top hypotheses, rank 1, 2, ... k, most weighted first. Shortest
