@@ -15,6 +15,7 @@ Reads the ROS map and TUM trajectories through the Python module bioloc; needs m
 """
 import argparse
 import csv
+import io
 import json
 import os
 import sys
@@ -30,6 +31,15 @@ from matplotlib.patches import Patch  # noqa: E402
 # bioloc compare reads these exit codes as "matplotlib is missing" and "the module is".
 EXIT_NO_MATPLOTLIB = 3
 EXIT_NO_MODULE = 4
+
+
+def save_figure(bioloc, fig, path):
+    """Writes the figure through bioloc's output module, whole or not at all and never over
+    a device, a FIFO or a directory, in the format its extension names (PNG without one)."""
+    buffer = io.BytesIO()
+    extension = os.path.splitext(str(path))[1][1:].lower()
+    fig.savefig(buffer, format=extension or "png", dpi=90, bbox_inches="tight")
+    bioloc.write_file(path, buffer.getvalue())
 
 
 def load_bioloc():
@@ -175,7 +185,7 @@ def draw_errors(bioloc, args, truth, status, output):
     ax.set_yscale("log")
     ax.set_title("Localization error" + (" (background: status)" if status is not None else ""))
     ax.legend(handles=handles, fontsize=8, loc="upper right")
-    fig.savefig(output, dpi=90, bbox_inches="tight")
+    save_figure(bioloc, fig, output)
     plt.close(fig)
 
 
@@ -220,11 +230,18 @@ def main():
     ax.set_ylabel("y [m]")
     ax.set_title(args.title or os.path.basename(os.path.normpath(args.case)))
     ax.legend(loc="best", fontsize=8)
-    fig.savefig(args.output, dpi=90, bbox_inches="tight")
+    save_figure(bioloc, fig, args.output)
     plt.close(fig)
     if args.errors:
         draw_errors(bioloc, args, truth, status, args.errors)
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except ValueError as e:
+        if not type(e).__module__.startswith("bioloc"):
+            raise
+        # bioloc.InputError or ConfigError: a bad file or a refused output path.
+        print("%s: %s" % (os.path.basename(sys.argv[0]), e), file=sys.stderr)
+        sys.exit(EXIT_BAD_INPUT)

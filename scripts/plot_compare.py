@@ -5,7 +5,9 @@ Usage: plot_compare.py RESULTS_DIR   (the --output directory of bioloc compare)
 
 Writes into RESULTS_DIR:
   trajectories.png  map, ground truth and each method's first run (Fig. 1)
-  errors.png        position error over time, all methods (Figs. 2-3)
+  errors.png        position error over time, one panel per method (Figs. 2-3), its
+                    background shaded by what the method said (tracking, ambiguous,
+                    lost, initializing) where compare wrote its status file
   convergence.png   the first minute on a log scale, for global cases (Fig. 4)
   kidnap.png        x, y and error over time with the kidnap times marked, and
                     view-cell injection events where a run logged them (Fig. 5)
@@ -28,7 +30,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_case import load_bioloc, map_image  # noqa: E402
+from plot_case import (BadInput, load_bioloc, map_image, read_status, save_figure,  # noqa: E402
+                       shade_status)
 
 bioloc = load_bioloc()
 
@@ -48,6 +51,32 @@ def read_tum_full(path):
     """(stamps, xs, ys) of a TUM file."""
     t = bioloc.read_tum(path)
     return t["stamp"], t["x"], t["y"]
+
+
+def draw_errors(out, results, first, meta, t0):
+    methods = list(first)
+    fig, axes = plt.subplots(len(methods), 1, figsize=(10, 1.0 + 2.5 * len(methods)),
+                             sharex=True, squeeze=False)
+    for ax, m in zip(axes[:, 0], methods):
+        stem = first[m]["estimate"][:-len(".tum")]
+        t, d = read_errors(os.path.join(out, stem + "-errors.csv"))
+        mean = results["methods"][m]["mean_whole_run"]["mean_dist"]
+        line, = ax.plot([s - t0 for s in t], d, lw=0.7, color=COLORS.get(m),
+                        label="%s (mean %.3f m)" % (m, mean))
+        handles = [line]
+        status_file = os.path.join(out, stem + "-status.csv")
+        if os.path.exists(status_file):
+            stamps, statuses = read_status(status_file)
+            handles += shade_status(ax, stamps, statuses, t0)
+        for k in meta.get("kidnaps", []):
+            ax.axvline(k - t0, color="k", ls="--", lw=0.8)
+        ax.set_ylabel("position error [m]")
+        ax.set_yscale("log")
+        ax.legend(handles=handles, fontsize=8, loc="upper right")
+    axes[-1, 0].set_xlabel("time [s]")
+    axes[0, 0].set_title("Localization error, shaded by the reported status")
+    save_figure(bioloc, fig, os.path.join(out, "errors.png"))
+    plt.close(fig)
 
 
 def main():
@@ -76,26 +105,11 @@ def main():
     ax.set_ylabel("y [m]")
     ax.set_title("%s: trajectories" % os.path.basename(os.path.normpath(case)))
     ax.legend(fontsize=8)
-    fig.savefig(os.path.join(out, "trajectories.png"), dpi=90, bbox_inches="tight")
+    save_figure(bioloc, fig, os.path.join(out, "trajectories.png"))
     plt.close(fig)
 
-    # Figs. 2-3: error over time.
-    fig, ax = plt.subplots(figsize=(10, 3.5))
-    for m in methods:
-        stem = first[m]["estimate"][:-len(".tum")]
-        t, d = read_errors(os.path.join(out, stem + "-errors.csv"))
-        mean = results["methods"][m]["mean_whole_run"]["mean_dist"]
-        ax.plot([s - t0 for s in t], d, lw=0.7, color=COLORS.get(m),
-                label="%s (mean %.3f m)" % (m, mean))
-    for k in meta.get("kidnaps", []):
-        ax.axvline(k - t0, color="k", ls="--", lw=0.8)
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("position error [m]")
-    ax.set_yscale("log")
-    ax.legend(fontsize=8)
-    ax.set_title("Localization error")
-    fig.savefig(os.path.join(out, "errors.png"), dpi=90, bbox_inches="tight")
-    plt.close(fig)
+    # Figs. 2-3: error over time, one panel per method shaded by its status.
+    draw_errors(out, results, first, meta, t0)
 
     # Fig. 4: convergence without an initial estimate.
     if meta.get("scenario") == "global" or results.get("global"):
@@ -113,7 +127,7 @@ def main():
         ax.set_ylabel("position error [m]")
         ax.set_title("Global localization without an initial estimate")
         ax.legend(fontsize=8)
-        fig.savefig(os.path.join(out, "convergence.png"), dpi=90, bbox_inches="tight")
+        save_figure(bioloc, fig, os.path.join(out, "convergence.png"))
         plt.close(fig)
 
     # Fig. 5: kidnapping recovery.
@@ -149,9 +163,13 @@ def main():
         axes[0].legend(fontsize=8)
         axes[2].legend(fontsize=8, loc="center right")
         axes[0].set_title("Recovery from kidnapping (red: kidnaps)")
-        fig.savefig(os.path.join(out, "kidnap.png"), dpi=90, bbox_inches="tight")
+        save_figure(bioloc, fig, os.path.join(out, "kidnap.png"))
         plt.close(fig)
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except (BadInput, bioloc.InputError) as e:  # a bad file, or an output path refused
+        print("plot_compare.py: %s" % e, file=sys.stderr)
+        sys.exit(2)

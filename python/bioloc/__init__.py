@@ -26,6 +26,7 @@ from ._core import (
     read_log,
     read_tum,
     relative_motion,
+    write_file,
 )
 from ._core import config_yaml, run_localization, version as __version__  # bioloc.study
 
@@ -47,4 +48,5 @@ __all__ = [
     "read_log",
     "read_tum",
     "relative_motion",
+    "write_file",
 ]

@@ -37,6 +37,7 @@ void registerStudyRun(py::module_& m);
 void registerEvaluate(py::module_& m);
 void registerCloud(py::module_& m);
 void registerTum(py::module_& m);
+void registerOutput(py::module_& m);
 
 /// The preset, then `config` (None, a dict of sections like the --config YAML, or a path to
 /// such a YAML file), then `seed` (None: keep the configuration's seeds).

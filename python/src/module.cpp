@@ -16,4 +16,5 @@ PYBIND11_MODULE(_core, m) {
   bp::registerStudyRun(m);
   bp::registerCloud(m);
   bp::registerTum(m);
+  bp::registerOutput(m);
 }

@@ -9,39 +9,18 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 from pathlib import Path
 from typing import Iterable
 
 
-def _fsync_directory(directory: Path) -> None:
-    # The rename is only durable once the directory entry itself is on disk.
-    fd = os.open(directory, os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)
-
-
 def write_atomically(path: Path, data: bytes | str) -> None:
     """Replace `path` by `data` so that readers see the old file or the new one, never a
-    part: a temporary file in the same directory, fsync, then os.replace."""
-    path = Path(path)
+    part: bioloc's output module (a temporary file beside it, every write checked, fsync,
+    rename), which also refuses a device, a FIFO or a directory (bioloc.InputError)."""
+    import bioloc
+
     payload = data.encode() if isinstance(data, str) else data
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(payload)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
-    _fsync_directory(path.parent)
+    bioloc.write_file(Path(path), payload)
 
 
 class Journal:
