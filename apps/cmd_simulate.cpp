@@ -25,8 +25,12 @@ struct SimulateOptions {
   std::string scenario = "tracking";
   std::uint64_t seed = 1;
   std::optional<std::uint64_t> run_seed;
+  std::optional<double> free_area;
   std::string output;
   double duration = 200.0;
+  double map_resolution = 0.05;
+  bool gzip_log = false;
+  std::vector<double> cruise_speed = {0.2, 0.6};
   int beams = 360;
   double fov_deg = 360.0;
   double rate = 10.0;
@@ -46,7 +50,12 @@ sim::SimConfig toConfig(const SimulateOptions& o) {
   c.scenario = sim::parseScenario(o.scenario);
   c.seed = o.seed;
   c.run_seed = o.run_seed;
+  c.free_area = o.free_area;
   c.duration = o.duration;
+  c.map_resolution = o.map_resolution;
+  c.gzip_log = o.gzip_log;
+  c.motion.min_cruise_speed = o.cruise_speed[0];
+  c.motion.max_cruise_speed = o.cruise_speed[1];
   c.lidar.beams = o.beams;
   c.lidar.fov = o.fov_deg * std::numbers::pi / 180.0;
   c.lidar.rate = o.rate;
@@ -83,8 +92,9 @@ void registerSimulate(CLI::App& app, CommandRegistry& registry) {
   CLI::App* sub = app.add_subcommand(
       "simulate",
       "Simulate a robot with a 2D LiDAR and wheel odometry in a built-in world and write a\n"
-      "case directory with exact ground truth: map.yaml + map.pgm (the world at 0.05 m),\n"
-      "run.log (CARMEN: ODOM, ROBOTLASER1, TRUEPOS), groundtruth.tum and meta.json.\n"
+      "case directory with exact ground truth: map.yaml + map.pgm (the world at 0.05 m, or\n"
+      "--map-resolution), run.log (CARMEN: ODOM, ROBOTLASER1, TRUEPOS; run.log.gz with\n"
+      "--gzip-log), groundtruth.tum and meta.json.\n"
       "Scenarios:\n"
       "  tracking  meta.json gives the true initial pose (sigma 0.3 m, 0.2 rad)\n"
       "  global    no initial pose: the localizer must find the robot anywhere\n"
@@ -94,7 +104,9 @@ void registerSimulate(CLI::App& app, CommandRegistry& registry) {
       "Worlds: maze (15 x 12 m, corridors, pillars, a diagonal wall, two identical rooms),\n"
       "office (20 x 10 m, rooms off a corridor), hall (14 x 14 m with 4-fold rotational\n"
       "symmetry: four identical corner rooms, broken only by a 0.4 m cue box in one room;\n"
-      "meta.json lists the cue's sightings under cue_visible).\n"
+      "meta.json lists the cue's sightings under cue_visible), campus (outdoors: buildings,\n"
+      "courtyards, open squares, long walls and poles inside a fence, and an open field;\n"
+      "its free area is --free-area, 100 to 100000 m2, default 10000).\n"
       "The same arguments give byte-identical files.\n"
       "Example:\n"
       "  bioloc simulate --world maze --scenario kidnap --seed 1 --beams 180 --output case");
@@ -111,10 +123,24 @@ void registerSimulate(CLI::App& app, CommandRegistry& registry) {
                   "Varies the route and noise but keeps the world of --seed (a second run "
                   "through the same building, e.g. to map view cells)")
       ->check(seedNumber());
+  sub->add_option("--free-area", o->free_area,
+                  "Campus only: free area of the world, m2, 100 to 100000 (default 10000)")
+      ->check(numberIn(sim::kMinCampusArea, sim::kMaxCampusArea));
   sub->add_option("--output,-o", o->output, "Case directory to write (created if missing)")
       ->required();
   sub->add_option("--duration", o->duration, "Seconds to simulate, up to 3600")
       ->check(numberIn(1e-3, 3600.0))
+      ->capture_default_str();
+  sub->add_option("--map-resolution", o->map_resolution,
+                  "Metres per cell of map.pgm (0.1 keeps a large campus's map small)")
+      ->check(numberIn(0.01, 1.0))
+      ->capture_default_str();
+  sub->add_flag("--gzip-log", o->gzip_log, "Write run.log.gz (gzip) instead of run.log");
+  sub->add_option("--cruise-speed", o->cruise_speed,
+                  "Range min,max of each route's cruise speed, m/s")
+      ->delimiter(',')
+      ->expected(2)
+      ->check(numberIn(0.0, 5.0))
       ->capture_default_str();
   sub->add_option("--beams", o->beams, "LiDAR beams per scan")
       ->check(CLI::Range(1, 100000))

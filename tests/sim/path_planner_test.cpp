@@ -39,11 +39,13 @@ TEST_P(PlannerOnWorld, RoutesAreConnectedAndKeepTheirClearance) {
       ASSERT_TRUE(planner.isUsable(route[i]));
       if (i == 0) continue;
       const double step = std::hypot(route[i].x - route[i - 1].x, route[i].y - route[i - 1].y);
-      ASSERT_LE(step, params.step * std::sqrt(2.0) + 1e-9);
+      ASSERT_LE(step, planner.params().step * std::sqrt(2.0) + 1e-9);
       // Between two nodes the clearance can drop by at most half a diagonal step.
       const double mx = 0.5 * (route[i].x + route[i - 1].x);
       const double my = 0.5 * (route[i].y + route[i - 1].y);
       ASSERT_GE(world.clearance(mx, my), params.min_clearance - params.step);
+      ASSERT_GE(world.clearance(mx, my),
+                planner.params().min_clearance - 0.5 * std::sqrt(2.0) * planner.params().step);
     }
   }
 }
@@ -59,7 +61,9 @@ TEST_P(PlannerOnWorld, EveryWideEnoughPlaceIsReachable) {
     for (int ix = 0; ix < g.width; ++ix) {
       const double x = g.cellCenterX(ix);
       const double y = g.cellCenterY(iy);
-      if (world.isFree(x, y) && world.clearance(x, y) >= params.min_clearance) ++wide_enough;
+      if (world.isFree(x, y) && world.clearance(x, y) >= planner.params().min_clearance) {
+        ++wide_enough;
+      }
     }
   }
   EXPECT_GT(planner.usableCount(), 1000u);
@@ -79,11 +83,13 @@ TEST_P(PlannerOnWorld, PointsAtADistanceLieInTheirBand) {
     EXPECT_LE(d, 3.0);
     EXPECT_TRUE(planner.isUsable(*p));
   }
-  EXPECT_FALSE(planner.randomPointAtDistance(from, 100.0, 200.0, rng).has_value());
+  const Box2 b = world.bounds();
+  const double beyond = std::hypot(b.x1 - b.x0, b.y1 - b.y0) + 1.0;
+  EXPECT_FALSE(planner.randomPointAtDistance(from, beyond, beyond + 100.0, rng).has_value());
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltInWorlds, PlannerOnWorld,
-                         ::testing::Values("maze", "office", "hall"));
+                         ::testing::Values("maze", "office", "hall", "campus"));
 
 TEST(PathPlanner, OpenRoomRoutesAreNearlyStraight) {
   World w("room", {{0, 0}, {6, 0}, {6, 6}, {0, 6}});

@@ -45,6 +45,7 @@ std::string describe(const SimConfig& c) {
   // No scenario here: it lives in meta.json, so that a tracking and a global case of one seed
   // share a byte-identical log.
   s << "bioloc simulate: world " << c.world << ", seed " << c.seed;
+  if (c.free_area) s << ", free area " << *c.free_area << " m2";
   if (c.run_seed) s << ", run seed " << *c.run_seed;
   s << ", duration " << c.duration << " s\n"
     << "LiDAR " << c.lidar.beams << " beams over " << c.lidar.fov * 180.0 / std::numbers::pi
@@ -93,15 +94,29 @@ CaseMeta makeMeta(const SimConfig& c, const TruePath& path, const StampIntervals
          {c.odom_noise.alpha1, c.odom_noise.alpha2, c.odom_noise.alpha3, c.odom_noise.alpha4}}}},
   };
   if (c.run_seed) meta.extra["run_seed"] = *c.run_seed;
+  if (c.free_area) meta.extra["free_area"] = *c.free_area;
   if (!path.teleports().empty()) meta.extra["kidnap_poses"] = kidnap_poses;
   if (cue_sightings) meta.extra["cue_visible"] = cue_sightings->intervals();
   return meta;
 }
 
+// A fine resolution on a large campus would write gigabytes; say so before rasterising.
+void refuseHugeMap(const World& world, double resolution) {
+  const Box2 b = world.bounds();
+  const double cells = (b.x1 - b.x0) * (b.y1 - b.y0) / (resolution * resolution);
+  if (cells > kMaxMapCells) {
+    std::ostringstream s;
+    s << "a map of world '" << world.name() << "' at " << resolution << " m would have "
+      << std::llround(cells) << " cells (at most " << kMaxMapCells
+      << "); choose a coarser map resolution";
+    throw ConfigError(s.str());
+  }
+}
+
 }  // namespace
 
 void validateSimConfig(const SimConfig& c) {
-  (void)makeWorld(c.world, 0);  // throws for an unknown name
+  (void)makeWorld(c.world, 0, c.free_area);  // throws for an unknown name or a bad area
   if (!(c.duration > 0.0) || c.duration > kMaxDuration) {
     throw ConfigError("duration must be in (0, 3600] s");
   }
@@ -113,6 +128,11 @@ void validateSimConfig(const SimConfig& c) {
     throw ConfigError("odometry rate must be > 0 Hz");
   }
   validateOdometryNoise(c.odom_noise);
+  if (!(c.motion.min_cruise_speed >= 0.0) ||
+      !(c.motion.min_cruise_speed <= c.motion.max_cruise_speed) ||
+      !(c.motion.max_cruise_speed > 0.0)) {
+    throw ConfigError("cruise speeds need 0 <= min <= max and max > 0 m/s");
+  }
   if (!(c.initial_sigma[0] >= 0.0) || !(c.initial_sigma[1] >= 0.0)) {
     throw ConfigError("initial sigma must be >= 0");
   }
@@ -131,10 +151,11 @@ std::vector<KidnapSpec> kidnapSchedule(const SimConfig& c) {
 SimSummary simulateCase(const SimConfig& c, const fs::path& directory,
                         const SimOutputOptions& options) {
   validateSimConfig(c);
+  const World world = makeWorld(c.world, c.seed, c.free_area);
+  refuseHugeMap(world, c.map_resolution);
   io::refuseNonEmptyDirectory(directory, options.force, "--force");
   io::OutputDirectory staging(directory, caseDirectoryLayout());
 
-  const World world = makeWorld(c.world, c.seed);
   const OccupancyGrid map = rasterizeWorld(world, {c.map_resolution});
   const std::uint64_t run_seed = c.run_seed.value_or(c.seed);
   SimRandom trajectory_rng = SimRandom::forStream(run_seed, kTrajectoryStream);
@@ -148,7 +169,7 @@ SimSummary simulateCase(const SimConfig& c, const fs::path& directory,
   const CaseDirectory out{staging.staging()};
   saveRosMap(map, out.mapYaml());
 
-  carmen::LogWriter log(out.runLog());
+  carmen::LogWriter log(c.gzip_log ? out.root / "run.log.gz" : out.root / "run.log");
   log.writeComment(describe(c));
   OdometrySimulator odometry(c.odom_noise);
   Pose2D last_wheel = path.wheelPoseAt(0.0);

@@ -52,14 +52,29 @@ void keepLargestRegion(Grid2D<std::uint8_t>& mask) {
   for (std::size_t i = 0; i < g.size(); ++i) mask.cells[i] = label[i] == keep ? 1 : 0;
 }
 
+// The step, a whole multiple of params.step, at which `bounds` needs at most kMaxPlannerNodes
+// nodes; the clearance grows by half the extra diagonal, so that the middle of an edge between
+// two nodes is as far from walls as at params.step.
+PlannerParams scaledToWorld(PlannerParams params, const Box2& bounds) {
+  const double area = (bounds.x1 - bounds.x0) * (bounds.y1 - bounds.y0);
+  const double factor =
+      std::max(1.0, std::ceil(std::sqrt(area / PathPlanner::kMaxPlannerNodes) / params.step));
+  const double step = factor * params.step;
+  params.min_clearance += 0.5 * std::numbers::sqrt2 * (step - params.step);
+  params.step = step;
+  return params;
+}
+
 }  // namespace
 
-PathPlanner::PathPlanner(const World& world, const PlannerParams& params) : params_(params) {
-  if (!(params.step > 0.0) || !(params.min_clearance >= 0.0) ||
-      !(params.preferred_clearance > 0.0) || !(params.clearance_weight >= 0.0)) {
+PathPlanner::PathPlanner(const World& world, const PlannerParams& requested) {
+  if (!(requested.step > 0.0) || !(requested.min_clearance >= 0.0) ||
+      !(requested.preferred_clearance > 0.0) || !(requested.clearance_weight >= 0.0)) {
     throw ConfigError("PathPlanner: step and preferred_clearance must be > 0, the rest >= 0");
   }
   const Box2 b = world.bounds();
+  params_ = scaledToWorld(requested, b);
+  const PlannerParams& params = params_;
   GridGeometry g;
   g.resolution = params.step;
   // Whole multiples of the step, so that node centres fall on half steps (the built-in worlds'

@@ -25,8 +25,12 @@ struct SimConfig {
   /// When set, varies the route and the noise instead of `seed`, in the world of `seed`:
   /// a second run through the same building (e.g. the mapping pass of the view cells).
   std::optional<std::uint64_t> run_seed;
+  /// The campus's free area, m² (kMinCampusArea..kMaxCampusArea; the campus's default when
+  /// unset); only the campus takes one.
+  std::optional<double> free_area;
   double duration = 200.0;       ///< s, (0, 3600]
-  double map_resolution = 0.05;  ///< m per cell of the written map
+  double map_resolution = 0.05;  ///< m per cell of the written map, (0, 1]
+  bool gzip_log = false;         ///< write run.log.gz instead of run.log
   LidarParams lidar;
   double odom_rate = 20.0;  ///< Hz
   OdometryNoise odom_noise;
@@ -38,6 +42,9 @@ struct SimConfig {
   /// ...and the second, at 3·duration/4, at least this far (m).
   double long_kidnap_min = 5.5;
 };
+
+/// @brief The most cells a written map may have (about 100 MB of map.pgm).
+inline constexpr double kMaxMapCells = 1e8;
 
 /// @brief Throws ConfigError unless the config can be simulated.
 void validateSimConfig(const SimConfig& config);
@@ -63,15 +70,17 @@ struct SimOutputOptions {
 };
 
 /// @brief Simulates a run and writes it as a case directory: map.yaml + map.pgm (the world
-/// rasterised), run.log (CARMEN: ODOM at odom_rate; per scan ROBOTLASER1 then TRUEPOS with
-/// the same stamps), groundtruth.tum (the true pose at each scan) and meta.json.
+/// rasterised), run.log or, with gzip_log, run.log.gz (CARMEN: ODOM at odom_rate; per scan
+/// ROBOTLASER1 then TRUEPOS with the same stamps), groundtruth.tum (the true pose at each scan) and
+/// meta.json.
 ///
 /// Clock: stamps start at 0 s; scan i is at i / lidar.rate, odometry sample j at
 /// j / odom_rate, and messages are written in time order, ODOM first on ties. A scan's
 /// robot pose (ROBOTLASER1 robot_pose, TRUEPOS odom_pose) is the latest odometry sample at
 /// or before it. The odometry frame starts at (0, 0, 0).
 ///
-/// Throws ConfigError for a bad config or a non-empty `directory` without options.force;
+/// Throws ConfigError for a bad config, a map of more than kMaxMapCells cells or a non-empty
+/// `directory` without options.force;
 /// write errors propagate from the writers.
 SimSummary simulateCase(const SimConfig& config, const std::filesystem::path& directory,
                         const SimOutputOptions& options = {});

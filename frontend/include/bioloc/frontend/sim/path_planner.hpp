@@ -24,8 +24,15 @@ struct PlannerParams {
 ///
 /// Only nodes connected to the largest region of usable nodes count, so every pick below can
 /// reach every other.
+///
+/// A world too large for kMaxPlannerNodes nodes at params.step (the campus) is planned at a
+/// whole multiple of the step instead, and its min_clearance grows by half the extra
+/// diagonal, so that a route between nodes keeps as much room as at the finer step.
 class PathPlanner {
  public:
+  /// @brief The most nodes the grid has before its step grows.
+  static constexpr double kMaxPlannerNodes = 524288.0;
+
   /// @brief Builds the node grid of `world` (throws ConfigError if no node is usable).
   explicit PathPlanner(const World& world, const PlannerParams& params = {});
 
@@ -45,6 +52,8 @@ class PathPlanner {
   [[nodiscard]] const GridGeometry& geometry() const { return usable_.geometry; }
   /// @brief How many nodes are usable.
   [[nodiscard]] std::size_t usableCount() const { return usable_list_.size(); }
+  /// @brief The settings in use: `params` with the step and clearance grown for a large world.
+  [[nodiscard]] const PlannerParams& params() const { return params_; }
 
  private:
   [[nodiscard]] std::optional<CellIndex> nearestUsable(const Point2& p) const;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,10 +41,32 @@ World makeOfficeWorld(std::uint64_t seed);
 /// picks its room and its place beside the door.
 World makeHallWorld(std::uint64_t seed);
 
+/// @brief The smallest free area makeCampusWorld() accepts, m².
+inline constexpr double kMinCampusArea = 1e2;
+/// @brief The largest free area makeCampusWorld() accepts, m².
+inline constexpr double kMaxCampusArea = 1e5;
+/// @brief The campus's free area when none is given, m².
+inline constexpr double kDefaultCampusArea = 1e4;
+
+/// @brief A campus outdoors: a fenced square of buildings, open squares, long walls and
+/// small obstacles (poles, tree trunks), plus an open field along the top, whose free area
+/// is `free_area` m² (to the nearest 0.1 m strip of the field).
+///
+/// Everything is drawn from `seed`: buildings of varied sizes (rectangles, L shapes and
+/// ring-shaped ones around a courtyard with one entrance), one to four open squares that no
+/// building enters, free-standing walls 0.3 m thick, and poles 0.4 m square. Building sizes,
+/// the gaps between obstacles and the squares scale with the map, so that a 10 m × 10 m
+/// campus is a yard with kiosks and a 10⁵ m² one has buildings of up to 45 m between passages
+/// of 6 m. All faces lie on multiples of 0.1 m. Throws ConfigError unless free_area is in
+/// [kMinCampusArea, kMaxCampusArea].
+World makeCampusWorld(std::uint64_t seed, double free_area = kDefaultCampusArea);
+
 /// @brief The names makeWorld() accepts.
 std::vector<std::string> worldNames();
 
-/// @brief The built-in world called `name`; throws ConfigError for an unknown name.
-World makeWorld(std::string_view name, std::uint64_t seed);
+/// @brief The built-in world called `name`; throws ConfigError for an unknown name, or for
+/// a `free_area` given for another world than the campus (the only one whose size varies).
+World makeWorld(std::string_view name, std::uint64_t seed,
+                std::optional<double> free_area = std::nullopt);
 
 }  // namespace bioloc::sim
