@@ -1,8 +1,9 @@
-// The bundled simulated cases (data/sim-maze-*, data/sim-hall-*) are what the simulator makes
-// today, with the command in each case's README.md.
+// The bundled simulated cases (data/sim-maze-*, data/sim-hall-*, data/sim-campus-*) are what
+// the simulator makes today, with the command in each case's README.md.
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -107,6 +108,69 @@ TEST_P(BundledCase, HallCasesSeeTheCueOnlyAfterAWhile) {
     }
   }
 }
+
+// bioloc simulate --world campus --free-area 20000 --scenario <s> --seed 1 --map-resolution 0.1
+//     --gzip-log --duration 600 --rate 5 --beams 180 --range-max 20 --cruise-speed 0.5,1.5
+class BundledCampusCase : public ::testing::TestWithParam<const char*> {
+ protected:
+  [[nodiscard]] static fs::path bundled() {
+    return fs::path(BIOLOC_DATA_DIR) / (std::string("sim-campus-") + GetParam());
+  }
+  [[nodiscard]] static SimConfig config() {
+    SimConfig c;
+    c.world = "campus";
+    c.free_area = 20000.0;
+    c.scenario = parseScenario(GetParam());
+    c.seed = 1;
+    c.map_resolution = 0.1;
+    c.gzip_log = true;
+    c.duration = 600.0;
+    c.lidar.rate = 5.0;
+    c.lidar.beams = 180;
+    c.lidar.range_max = 20.0;
+    c.motion.min_cruise_speed = 0.5;
+    c.motion.max_cruise_speed = 1.5;
+    return c;
+  }
+};
+
+TEST_P(BundledCampusCase, RegeneratesByteForByte) {
+  ASSERT_TRUE(fs::is_directory(bundled())) << bundled();
+  test::TempDir dir;
+  simulateCase(config(), dir.path());
+  for (const char* name : {"map.yaml", "map.pgm", "run.log.gz", "groundtruth.tum", "meta.json"}) {
+    const std::string expected = test::readBytes(bundled() / name);
+    ASSERT_FALSE(expected.empty()) << name;
+    EXPECT_TRUE(expected == test::readBytes(dir.path() / name))
+        << name << " differs: the simulator changed; regenerate the bundled cases (README.md)";
+  }
+}
+
+// At least 20 000 m² of free space at 0.1 m, and a robot that drives across it.
+TEST_P(BundledCampusCase, IsALargeMapWithALongRun) {
+  const CaseDirectory dir{bundled()};
+  ASSERT_EQ(dir.runLog(), bundled() / "run.log.gz");
+  const CaseMeta meta = readCaseMeta(dir.meta());
+  EXPECT_EQ(meta.scenario, GetParam());
+  EXPECT_EQ(meta.initial_pose.has_value(), meta.scenario != "global");
+  EXPECT_EQ(meta.extra.at("free_area"), 20000.0);
+  const Trajectory truth = readTum(dir.groundTruth());
+  ASSERT_EQ(truth.size(), 3001u);
+  double travelled = 0.0;
+  for (std::size_t i = 1; i < truth.size(); ++i) {
+    travelled +=
+        std::hypot(truth[i].pose.x - truth[i - 1].pose.x, truth[i].pose.y - truth[i - 1].pose.y);
+  }
+  EXPECT_GT(travelled, 300.0);
+  carmen::LogReader reader(dir.runLog());
+  while (reader.next()) {
+  }
+  EXPECT_EQ(reader.stats().laser, 3001u);
+  EXPECT_EQ(reader.stats().odom, 12001u);
+  EXPECT_TRUE(fs::exists(bundled() / "README.md"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Campus, BundledCampusCase, ::testing::Values("tracking", "global"));
 
 INSTANTIATE_TEST_SUITE_P(Maze, BundledCase, ::testing::ValuesIn(kMaze));
 INSTANTIATE_TEST_SUITE_P(Hall, BundledCase, ::testing::ValuesIn(kHall));

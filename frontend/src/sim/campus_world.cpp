@@ -21,7 +21,7 @@ constexpr int kFenceHalf = 1;            // the fence is 0.2 m thick and straddl
 constexpr int kWallThickness = 3;        // free-standing walls: 0.3 m
 constexpr int kPoleSide = 4;             // poles and tree trunks: 0.4 m square
 constexpr double kPolesPerSquareMetre = 1.0 / 800.0;
-constexpr int kBuildingAttempts = 4000;
+constexpr int kBuildingAttempts = 6000;
 constexpr int kAttemptsPerPole = 20;
 constexpr int kAttemptsPerWall = 200;
 constexpr double kShrink = 0.95;  // the square's side, when its obstacles fell short
@@ -59,8 +59,8 @@ Scale scaleFor(int side) {
   s.gap = units(std::clamp(metres / 15.0, 1.5, 6.0));
   s.building_min = units(std::clamp(metres / 12.0, 1.5, 8.0));
   s.building_max = units(std::clamp(metres / 4.0, 3.0, 45.0));
-  s.square_min = units(std::clamp(metres / 6.0, 2.0, 40.0));
-  s.square_max = units(std::clamp(metres / 3.0, 3.0, 70.0));
+  s.square_min = units(std::clamp(metres / 8.0, 2.0, 30.0));
+  s.square_max = units(std::clamp(metres / 4.0, 3.0, 55.0));
   s.squares = std::clamp(static_cast<int>(std::lround(metres / 80.0)), 1, 4);
   s.wall_min = units(std::clamp(metres / 6.0, 2.0, 20.0));
   s.wall_max = units(std::clamp(metres / 2.0, 3.0, 80.0));
@@ -165,11 +165,15 @@ void drawWalls(Layout& l, const Scale& s, SimRandom& rng) {
   }
 }
 
-// Buildings at random places until they and the rest cover `target` units².
+// Buildings at random places until they and the rest cover `target` units². The largest size
+// drawn shrinks with the attempts, so that late buildings fill the gaps that big ones left.
 void drawBuildings(Layout& l, const Scale& s, SimRandom& rng, double target) {
   for (int attempt = 0; attempt < kBuildingAttempts && l.covered < target; ++attempt) {
-    const int w = uniformIn(rng, s.building_min, s.building_max);
-    const int d = uniformIn(rng, s.building_min, s.building_max);
+    const double late = static_cast<double>(attempt) / kBuildingAttempts;
+    const int largest =
+        s.building_min + static_cast<int>((s.building_max - s.building_min) * (1.0 - late));
+    const int w = uniformIn(rng, s.building_min, largest);
+    const int d = uniformIn(rng, s.building_min, largest);
     if (w > l.side - 2 * s.gap || d > l.side - 2 * s.gap) continue;
     const int x0 = rng.uniformInt(s.gap, l.side - s.gap - w);
     const int y0 = rng.uniformInt(s.gap, l.side - s.gap - d);
