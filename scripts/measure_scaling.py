@@ -2,8 +2,9 @@
 """Measure how localization cost grows with the free area of the map (issue 17).
 
 Usage: measure_scaling.py OUT_DIR [--bioloc PATH] [--areas 100,1000,10000,100000]
-                          [--particles 1000,4000,16000,64000,256000] [--max-rss-mb 4000]
-                          [--max-seconds 180] [--threads 1] [--seed 1] [--duration 300]
+                          [--particles 1000,4000,16000,64000,256000,1024000,4096000]
+                          [--max-rss-mb 4000] [--max-seconds 180] [--threads 1] [--seed 1]
+                          [--duration 600]
 
 For each free area it simulates a campus (`bioloc simulate --world campus`, a tracking and
 a global case of one run) and localizes on it:
@@ -36,7 +37,7 @@ import time
 COLUMNS = [
     "free_area_m2", "map_cells", "scans", "method", "start", "particles", "status", "wall_s",
     "setup_s", "ms_per_update", "peak_rss_mb", "converged", "time_to_converge_s", "rmse_m",
-    "mean_error_m", "note",
+    "mean_error_m",
 ]
 
 # The campus run every area gets: outdoors, a 20 m LiDAR, a fast robot (docs/SIMULATOR.md).
@@ -50,13 +51,13 @@ def parse_args(argv):
     p.add_argument("--bioloc", default=os.path.join(os.path.dirname(__file__), "..", "build",
                                                     "apps", "bioloc"))
     p.add_argument("--areas", default="100,1000,10000,100000", help="free areas, m2")
-    p.add_argument("--particles", default="1000,4000,16000,64000,256000",
+    p.add_argument("--particles", default="1000,4000,16000,64000,256000,1024000,4096000",
                    help="max_particles tried for an MCL global start, smallest first")
     p.add_argument("--max-rss-mb", type=float, default=4000.0)
     p.add_argument("--max-seconds", type=float, default=180.0)
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--seed", type=int, default=1)
-    p.add_argument("--duration", type=float, default=300.0, help="simulated seconds per case")
+    p.add_argument("--duration", type=float, default=600.0, help="simulated seconds per case")
     return p.parse_args(argv)
 
 
@@ -97,15 +98,42 @@ def rss_mb(pid):
     return 0.0
 
 
-def run_watched(argv, rss_path, limits, recorder):
-    """Runs argv under /usr/bin/time; returns (status, wall_s, peak_rss_mb, output)."""
+def run_watched(argv, name, limits, recorder):
+    """Runs argv under /usr/bin/time, its output to runs/NAME.out; returns (status, wall_s,
+    peak_rss_mb)."""
+    runs = os.path.join(limits.out_dir, "runs")
+    rss_path = os.path.join(runs, name + "-rss.txt")
     timed = ["/usr/bin/time", "-f", "%M", "-o", rss_path] + argv
     recorder.command(argv)
-    start = time.monotonic()
-    proc = subprocess.Popen(timed, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    with open(os.path.join(runs, name + ".out"), "w+") as out:
+        start = time.monotonic()
+        proc = subprocess.Popen(timed, stdout=out, stderr=subprocess.STDOUT)
+        status = watch(proc, start, limits)
+        wall = time.monotonic() - start
+        out.seek(0)
+        output = out.read()
+    peak = 0.0
+    try:
+        with open(rss_path) as f:
+            lines = [line for line in f.read().split() if line.isdigit()]
+            peak = int(lines[-1]) / 1024.0 if lines else 0.0
+    except OSError:
+        pass
+    if status == "ok" and proc.returncode != 0:
+        last = output.strip().splitlines()[-1] if output.strip() else ""
+        status = f"failed: exit {proc.returncode}: {last[:120]}"
+    return status, wall, peak
+
+
+def watch(proc, start, limits):
+    """Waits for proc; kills its child (bioloc under /usr/bin/time) at a limit."""
     status = "ok"
-    while proc.poll() is None:
-        time.sleep(0.2)
+    while True:
+        try:
+            proc.wait(timeout=0.05)
+            return status
+        except subprocess.TimeoutExpired:
+            pass
         elapsed = time.monotonic() - start
         children = child_pids(proc.pid)
         over_rss = any(rss_mb(c) > limits.max_rss_mb for c in children)
@@ -117,18 +145,6 @@ def run_watched(argv, rss_path, limits, recorder):
                     os.kill(c, signal.SIGKILL)
                 except ProcessLookupError:
                     pass
-    output = proc.stdout.read().decode(errors="replace")
-    wall = time.monotonic() - start
-    peak = 0.0
-    try:
-        with open(rss_path) as f:
-            lines = [line for line in f.read().split() if line.isdigit()]
-            peak = int(lines[-1]) / 1024.0 if lines else 0.0
-    except OSError:
-        pass
-    if status == "ok" and proc.returncode != 0:
-        status = f"failed: exit {proc.returncode}: " + output.strip().splitlines()[-1][:120]
-    return status, wall, peak, output
 
 
 def simulate(args, area, scenario, recorder):
@@ -176,8 +192,7 @@ def localize(args, area, case, method, start, particles, recorder):
             "--summary-json", summary, "--threads", str(args.threads), "--quiet"]
     if particles:
         argv += ["--config", mcl_config(args, particles)]
-    status, wall, peak, _ = run_watched(argv, os.path.join(runs, name + "-rss.txt"), args,
-                                        recorder)
+    status, wall, peak = run_watched(argv, name, args, recorder)
     row = dict(method=method, start=start, particles=particles or "", status=status,
                wall_s=f"{wall:.2f}", peak_rss_mb=f"{peak:.0f}")
     if status != "ok":
