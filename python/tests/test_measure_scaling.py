@@ -26,8 +26,15 @@ def measure(cli, out, *extra):
         return list(csv.DictReader(f))
 
 
-def test_every_method_and_start_gets_a_row_per_area(cli, tmp_path):
-    rows = measure(cli, tmp_path / "out", "--areas", "100,200")
+@pytest.fixture(scope="module")
+def small_run(cli, tmp_path_factory):
+    """One measurement on 100 and 200 m2: its directory and its rows."""
+    out = tmp_path_factory.mktemp("scaling") / "out"
+    return out, measure(cli, out, "--areas", "100,200")
+
+
+def test_every_method_and_start_gets_a_row_per_area(small_run):
+    out, rows = small_run
     for area in ("100.0", "200.0"):
         got = {(r["method"], r["start"]) for r in rows if r["free_area_m2"] == area}
         assert got == {("posecell", "tracking"), ("posecell", "global"), ("mcl", "tracking"),
@@ -38,9 +45,9 @@ def test_every_method_and_start_gets_a_row_per_area(cli, tmp_path):
         assert float(r["wall_s"]) > 0 and float(r["peak_rss_mb"]) > 1
         assert float(r["ms_per_update"]) > 0 and float(r["setup_s"]) >= 0
         assert r["scans"] == "101" and int(r["map_cells"]) > 10000
-    commands = (tmp_path / "out" / "commands.txt").read_text().splitlines()
+    commands = (out / "commands.txt").read_text().splitlines()
     assert sum(" localize " in c for c in commands) >= 8
-    assert (tmp_path / "out" / "load.txt").read_text().startswith("before: ")
+    assert (out / "load.txt").read_text().startswith("before: ")
 
 
 def test_a_run_over_the_memory_limit_is_killed_and_larger_areas_skipped(cli, tmp_path):
@@ -59,11 +66,10 @@ def test_series_skips_what_would_need_twice_the_limit():
     assert series.skip_reason(100000.0, 4000.0).startswith("skipped: 30000 MB predicted")
 
 
-def test_plot_draws_the_csv(cli, tmp_path):
+def test_plot_draws_the_csv(small_run, tmp_path):
     pytest.importorskip("matplotlib")
-    measure(cli, tmp_path / "out", "--areas", "100,200")
     png = tmp_path / "plot.png"
     subprocess.run([sys.executable, str(SCRIPTS / "plot_scaling.py"),
-                    str(tmp_path / "out" / "scaling.csv"), str(png)], check=True,
+                    str(small_run[0] / "scaling.csv"), str(png)], check=True,
                    stdout=subprocess.DEVNULL)
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
