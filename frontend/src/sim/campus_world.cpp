@@ -18,7 +18,7 @@ namespace {
 constexpr int kUnitsPerMetre = 10;
 constexpr double kBuildingCover = 0.25;  // share of the square the obstacles aim to cover
 constexpr int kFenceHalf = 1;            // the fence is 0.2 m thick and straddles the outline
-constexpr int kWallThickness = 3;        // free-standing walls: 0.3 m
+constexpr int kFreeWallThickness = 3;    // free-standing walls: 0.3 m
 constexpr int kPoleSide = 4;             // poles and tree trunks: 0.4 m square
 constexpr double kPolesPerSquareMetre = 1.0 / 800.0;
 constexpr int kBuildingAttempts = 6000;
@@ -153,8 +153,8 @@ void drawWalls(Layout& l, const Scale& s, SimRandom& rng) {
     for (int attempt = 0; attempt < kAttemptsPerWall; ++attempt) {
       const int length = uniformIn(rng, s.wall_min, s.wall_max);
       const bool along_x = rng.bernoulli(0.5);
-      const int w = along_x ? length : kWallThickness;
-      const int d = along_x ? kWallThickness : length;
+      const int w = along_x ? length : kFreeWallThickness;
+      const int d = along_x ? kFreeWallThickness : length;
       const int x0 = uniformIn(rng, s.gap, l.side - s.gap - w);
       const int y0 = uniformIn(rng, s.gap, l.side - s.gap - d);
       const Rect wall{x0, y0, x0 + w, y0 + d};
