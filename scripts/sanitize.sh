@@ -23,9 +23,11 @@ jobs=$(nproc)
 source scripts/job_pool.sh
 
 # Every library suite; test_sim and test_apps (the simulator and the CLI end to end) add
-# build time but no code paths the library suites do not reach.
-asan_suites=(test_core test_posecell test_mcl test_viewcells test_maps test_io test_frontend
-  test_landmarks test_robustness)
+# build time but no code paths the library suites do not reach. Longest first (65, 29,
+# 23, 17, 12 s and less, under ASan on this 2-core machine), so that the last suite to
+# finish is a short one.
+asan_suites=(test_maps test_robustness test_frontend test_posecell test_mcl test_landmarks
+  test_io test_viewcells test_core)
 
 run_asan() {
   echo "== ASan + UBSan: ${asan_suites[*]}"
@@ -47,7 +49,7 @@ run_asan() {
 
 # The TBB code paths: both localizers, the driver and the fault-injection suite. The
 # apps/frontend/maps/sim suites are single-threaded file I/O and add nothing under TSan.
-tsan_suites=(test_core test_posecell test_mcl test_robustness)
+tsan_suites=(test_robustness test_posecell test_mcl test_core)  # longest first
 
 run_tsan() {
   echo "== TSan: ${tsan_suites[*]}"
