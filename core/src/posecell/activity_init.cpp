@@ -1,5 +1,6 @@
 #include "bioloc/core/posecell/activity_init.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <random>
@@ -137,6 +138,37 @@ std::size_t initializeUniformActivity(BrickField& field, const std::vector<std::
     field.recomputeBox(i);
   }
   return count;
+}
+
+void seedActivity(BrickField& field, std::span<const CellIndex3> cells, float value) {
+  struct Entry {
+    CellIndex3 cell;
+    float value;
+  };
+  std::vector<Entry> entries;
+  entries.reserve(cells.size() + field.activeCellCount());
+  field.forEachActive([&](int ix, int iy, int it, float v) {
+    entries.push_back({{ix, iy, it}, v});
+  });
+  for (const CellIndex3& c : cells) entries.push_back({c, value});
+  const auto brickOf = [&](const CellIndex3& c) {
+    return field.brickId(c.ix >> kBrickShift, c.iy >> kBrickShift, c.itheta >> kBrickShift);
+  };
+  std::vector<std::uint32_t> ids;
+  ids.reserve(entries.size());
+  for (const Entry& e : entries) ids.push_back(brickOf(e.cell));
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  field.assignSorted(ids);
+  for (std::size_t i = 0; i < field.size(); ++i) {
+    std::fill(field.data(i), field.data(i) + kBrickCells, 0.0f);
+  }
+  for (const Entry& e : entries) {
+    const auto i = static_cast<std::size_t>(field.indexOf(brickOf(e.cell)));
+    field.data(i)[brickLocal(e.cell.ix & (kBrickEdge - 1), e.cell.iy & (kBrickEdge - 1),
+                             e.cell.itheta & (kBrickEdge - 1))] += e.value;
+  }
+  for (std::size_t i = 0; i < field.size(); ++i) field.recomputeBox(i);
 }
 
 void injectActivity(BrickField& field, const Pose2D& pose, double energy) {

@@ -185,12 +185,10 @@ void ObservationModel::prepareScan(const LaserScan& scan, std::size_t max_beams)
   ensurePadding(std::sqrt(reach2));
 }
 
-void ObservationModel::buildOffsets(const BrickField& field) {
-  const std::size_t nb = beams_.size();
-  const auto nt = static_cast<std::size_t>(cells_.ntheta);
+void ObservationModel::markLayers(const BrickField& field) {
   // Only the layers a brick box can reach: a packet spans a few of the 72, and each
   // layer costs a rotation per beam.
-  layer_needed_.assign(nt, 0);
+  layer_needed_.assign(static_cast<std::size_t>(cells_.ntheta), 0);
   for (std::size_t i = 0; i < field.size(); ++i) {
     const BrickBox& box = field.box(i);
     if (box.empty()) continue;
@@ -199,6 +197,11 @@ void ObservationModel::buildOffsets(const BrickField& field) {
       layer_needed_[static_cast<std::size_t>(t0 + lt)] = 1;
     }
   }
+}
+
+void ObservationModel::buildOffsets() {
+  const std::size_t nb = beams_.size();
+  const auto nt = static_cast<std::size_t>(cells_.ntheta);
   const double res = grid_->geometry().resolution;
   if (ratio_ > 0) {
     offsets_.resize(nt * nb);
@@ -304,6 +307,68 @@ float ObservationModel::cellSumChecked(int ix, int iy, int itheta) const {
   return (s[0] + s[1]) + (s[2] + s[3]);
 }
 
+std::size_t ObservationModel::prepareAllLayers(const LaserScan& scan, std::size_t max_beams) {
+  prepareScan(scan, max_beams);
+  if (beams_.empty()) return 0;
+  layer_needed_.assign(static_cast<std::size_t>(cells_.ntheta), 1);
+  buildOffsets();
+  return beams_.size();
+}
+
+float ObservationModel::cellScore(int ix, int iy, int itheta) const {
+  return ratio_ > 0 ? cellSumChecked(ix, iy, itheta) : cellSum(ix, iy, itheta);
+}
+
+std::int64_t ObservationModel::readSpan(int cells) const {
+  const GridGeometry& g = grid_->geometry();
+  if (ratio_ > 0) return static_cast<std::int64_t>(cells - 1) * ratio_ + 1;
+  // floor(a + d) - floor(b + d) <= a - b + 1, plus a margin for the rounding of a and b.
+  return static_cast<std::int64_t>(
+             std::ceil((cells - 1) * cells_.cell_size_xy / g.resolution + 1e-6)) +
+         1;
+}
+
+std::uint64_t ObservationModel::blockBound(const PooledLikelihood& pooled, int ix0, int iy0,
+                                           int ix1, int iy1, int itheta) const {
+  const std::size_t nb = beams_.size();
+  const auto t = static_cast<std::size_t>(itheta);
+  // Never ruled out: more than any sum of nb look-ups.
+  const std::uint64_t unbounded = static_cast<std::uint64_t>(nb + 1) * 255U;
+  std::uint64_t sum = 0;
+  if (ratio_ > 0) {
+    // Cell ix reads grid column ix * ratio + offset_x (cellSumChecked()): the block's reads
+    // of a beam are columns [ix0 r + ox, ix1 r + ox], the same span for every beam.
+    const std::int64_t r = ratio_;
+    const int h = std::max(1, ceilLog2(std::max<std::int64_t>(ix1 - ix0, iy1 - iy0) * r + 1));
+    if (h > pooled.levels()) return unbounded;
+    const std::int32_t* ox = offset_x_.data() + t * nb;
+    const std::int32_t* oy = offset_y_.data() + t * nb;
+    const std::int64_t x0 = ix0 * r;
+    const std::int64_t y0 = iy0 * r;
+    for (std::size_t k = 0; k < nb; ++k) sum += pooled.bound(x0 + ox[k], y0 + oy[k], h);
+    return sum;
+  }
+  // General path: cell ix reads column floor(gx(ix) + dx) (cellSum()), non-decreasing in
+  // ix, so the block's reads lie between those of its first and last cells.
+  const GridGeometry& g = grid_->geometry();
+  const double gx0 = (cells_.centerX(ix0) - g.origin_x) / g.resolution;
+  const double gx1 = (cells_.centerX(ix1) - g.origin_x) / g.resolution;
+  const double gy0 = (cells_.centerY(iy0) - g.origin_y) / g.resolution;
+  const double gy1 = (cells_.centerY(iy1) - g.origin_y) / g.resolution;
+  const double* dx = grid_dx_.data() + t * nb;
+  const double* dy = grid_dy_.data() + t * nb;
+  for (std::size_t k = 0; k < nb; ++k) {
+    const auto x0 = static_cast<std::int64_t>(std::floor(gx0 + dx[k]));
+    const auto x1 = static_cast<std::int64_t>(std::floor(gx1 + dx[k]));
+    const auto y0 = static_cast<std::int64_t>(std::floor(gy0 + dy[k]));
+    const auto y1 = static_cast<std::int64_t>(std::floor(gy1 + dy[k]));
+    const int h = std::max(1, ceilLog2(std::max(x1 - x0, y1 - y0) + 1));
+    if (h > pooled.levels()) return unbounded;
+    sum += pooled.bound(x0, y0, h);
+  }
+  return sum;
+}
+
 namespace {
 
 // acc[lx] += g[lx] for the 8 cells of a row: one beam's reads, consecutive floats.
@@ -339,7 +404,8 @@ ObservationOutcome ObservationModel::apply(const LaserScan& scan, double gamma,
   prepareScan(scan, max_beams);
   outcome.beams = beams_.size();
   if (beams_.empty()) return outcome;
-  buildOffsets(field);
+  markLayers(field);
+  buildOffsets();
 
   const std::size_t n = field.size();
   sums_.resize(n * kBrickCells);

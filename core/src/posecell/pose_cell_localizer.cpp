@@ -23,7 +23,7 @@ PoseCellLocalizer::PoseCellLocalizer(SharedLikelihoodGrid observation_grid,
 
 void PoseCellLocalizer::initializeGlobal() {
   dead_ = false;
-  network_.initializeUniform(free_cells_);
+  network_.startGlobal(free_cells_);
   initialized_ = true;
   refreshEstimate();
 }
@@ -36,7 +36,7 @@ void PoseCellLocalizer::initializeGaussian(const Pose2D& mean, double sigma_xy,
   dead_ = false;
   // A mean off the map leaves nothing to track: fall back to a global start.
   if (network_.empty()) {
-    network_.initializeUniform(free_cells_);
+    network_.startGlobal(free_cells_);
   }
   refreshEstimate();
 }
@@ -51,7 +51,7 @@ void PoseCellLocalizer::reinitialize(const char* reason) {
   }
   ++reinitializations_;
   last_reinitialization_ = ReinitializationEvent{updates_, reason};
-  network_.initializeUniform(free_cells_);
+  network_.startGlobal(free_cells_);
 }
 
 void PoseCellLocalizer::refreshEstimate() {

@@ -1,6 +1,7 @@
 #include "bioloc/core/posecell/pose_cell_network.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <utility>
 
 #include "bioloc/core/posecell/activity_init.hpp"
@@ -44,12 +45,50 @@ PoseCellNetwork::PoseCellNetwork(SharedLikelihoodGrid observation_grid,
 }
 
 void PoseCellNetwork::initializeGaussian(const Pose2D& mean, double sigma_xy, double sigma_theta) {
+  global_pending_ = false;
   posecell::initializeGaussianActivity(field_, mean, sigma_xy, sigma_theta, params_.init_samples,
                                        params_.seed);
 }
 
 std::size_t PoseCellNetwork::initializeUniform(const std::vector<std::uint8_t>& free_cells) {
+  global_pending_ = false;
   return posecell::initializeUniformActivity(field_, free_cells);
+}
+
+std::size_t PoseCellNetwork::startGlobal(const std::vector<std::uint8_t>& free_cells) {
+  if (params_.global_start_floor == 0.0) return initializeUniform(free_cells);
+  if (!global_search_ready_) {
+    global_search_ = posecell::GlobalStartSearch(observation_.grid(), observation_, geometry_);
+    global_search_ready_ = true;
+  }
+  global_search_.setFreeCells(free_cells);
+  field_.clear();
+  const std::size_t count =
+      global_search_.freeCellsXY() * static_cast<std::size_t>(geometry_.ntheta);
+  global_pending_ = count != 0;
+  pending_cells_ = count;
+  // The value initializeUniformActivity() gives every free cell.
+  uniform_value_ = count == 0 ? 0.0f : static_cast<float>(1.0 / static_cast<double>(count));
+  return count;
+}
+
+posecell::ObservationOutcome PoseCellNetwork::observeGlobalStart(const LaserScan& scan) {
+  // (p / max p)^gamma >= floor  <=>  p >= floor^(1/gamma) max p.
+  const double ratio = std::pow(params_.global_start_floor, 1.0 / params_.observation_gamma);
+  if (!global_search_.run(observation_, scan, params_.max_beams, ratio, params_.max_active_cells,
+                          kept_)) {
+    // No usable beam: the belief stays pending, the field unchanged.
+    return observation_.apply(scan, params_.observation_gamma, params_.max_beams, field_);
+  }
+  global_pending_ = false;
+  seeds_.clear();
+  for (const posecell::ScoredCell& c : kept_) seeds_.push_back({c.ix, c.iy, c.itheta});
+  posecell::seedActivity(field_, seeds_, uniform_value_);
+  // The ordinary update on the kept cells: the values a full global start gives them.
+  posecell::ObservationOutcome outcome =
+      observation_.apply(scan, params_.observation_gamma, params_.max_beams, field_);
+  if (kept_.empty() && field_.empty()) outcome.activity_died = true;
+  return outcome;
 }
 
 void PoseCellNetwork::inject(const Pose2D& pose, double energy) {
@@ -61,6 +100,7 @@ void PoseCellNetwork::integratePath(const Pose2D& motion) {
 }
 
 posecell::ObservationOutcome PoseCellNetwork::observe(const LaserScan& scan) {
+  if (global_pending_) return observeGlobalStart(scan);
   return observation_.apply(scan, params_.observation_gamma, params_.max_beams, field_);
 }
 
@@ -94,9 +134,11 @@ posecell::ObservationOutcome PoseCellNetwork::step(const Pose2D& motion, const L
   posecell::ObservationOutcome outcome;
   integratePath(input.motion);
   timings_.path_integration_ms = millisecondsSince(t);
-  if (input.scan != nullptr) outcome = observe(*input.scan);
+  if (input.scan != nullptr) {
+    outcome = observe(*input.scan);
+  }
   timings_.observation_ms = millisecondsSince(t);
-  if (!empty()) {
+  if (!field_.empty()) {
     excite();
     timings_.excitation_ms = millisecondsSince(t);
     inhibit();

@@ -60,6 +60,7 @@ void validate(const PoseCellParams& p) {
                              " is outside its valid range " + kMaxActiveCells.text() +
                              " (or 0: no cap)");
   }
+  check("global_start_floor", p.global_start_floor, kOpenFraction);
   check("packet_threshold_fraction", p.packet_threshold_fraction, kUnitFraction);
   check("kernel_truncation_sigmas", p.kernel_truncation_sigmas, kKernelTruncation);
   check("refinement_iterations", p.refinement_iterations, kRefinementIterations);

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "bioloc/core/grid.hpp"
@@ -28,6 +29,11 @@ void initializeGaussianActivity(BrickField& field, const Pose2D& mean, double si
 /// @brief Uniform initialization: every free cell (see freeCells()) at every theta gets
 /// the same activity, summing to 1. Returns the number of cells set (0 leaves it empty).
 std::size_t initializeUniformActivity(BrickField& field, const std::vector<std::uint8_t>& free);
+
+/// @brief Adds `value` to each of `cells` (inside the network, no duplicates), keeping the
+/// activity the field already holds: the uniform belief of a global start restricted to
+/// the cells a coarse-to-fine search kept.
+void seedActivity(BrickField& field, std::span<const CellIndex3> cells, float value);
 
 /// @brief Adds `energy` at a continuous pose, split trilinearly over the 2x2x2 cells whose
 /// centres surround it (theta wraps; parts off the x/y bounds are dropped).

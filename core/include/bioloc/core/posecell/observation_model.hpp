@@ -10,6 +10,7 @@
 #include "bioloc/core/likelihood_grid.hpp"
 #include "bioloc/core/posecell/detail/beam_endpoints.hpp"
 #include "bioloc/core/posecell/detail/brick_field.hpp"
+#include "bioloc/core/posecell/detail/pooled_likelihood.hpp"
 
 namespace bioloc::posecell {
 
@@ -48,8 +49,26 @@ class ObservationModel {
   ObservationOutcome apply(const LaserScan& scan, double gamma, std::size_t max_beams,
                            BrickField& field);
 
+  /// @brief The grid read.
+  [[nodiscard]] const LikelihoodGrid& grid() const { return *grid_; }
   /// @brief Whether reads use the padded integer-offset path.
   [[nodiscard]] bool usesIntegerOffsets() const { return ratio_ > 0; }
+
+  /// @brief Prepares cellScore() and blockBound() on every theta layer for one scan (a
+  /// global start scores the uniform belief); returns the number of beams used.
+  std::size_t prepareAllLayers(const LaserScan& scan, std::size_t max_beams);
+  /// @brief The sum over the prepared beams that apply() computes for cell (ix, iy,
+  /// itheta): the same grid reads in the same order, hence the same bits.
+  [[nodiscard]] float cellScore(int ix, int iy, int itheta) const;
+  /// @brief Quanta of `pooled` whose sum bounds, beam by beam, the cellScore() of every
+  /// cell of [ix0, ix1] x [iy0, iy1] at layer itheta: each beam's reads over the block lie
+  /// in one window of the grid, bounded by one look-up. A block wider than the pooled
+  /// levels reach gets the largest possible bound (so it is never ruled out).
+  [[nodiscard]] std::uint64_t blockBound(const PooledLikelihood& pooled, int ix0, int iy0, int ix1,
+                                         int iy1, int itheta) const;
+  /// @brief The most grid cells, along x or y, that one beam's reads span over `cells`
+  /// consecutive pose cells (the window the pooled levels must cover).
+  [[nodiscard]] std::int64_t readSpan(int cells) const;
 
  private:
   void prepareScan(const LaserScan& scan, std::size_t max_beams);
@@ -57,7 +76,8 @@ class ObservationModel {
   void copyPadded(int pad);
   [[nodiscard]] bool brickInsidePad(const BrickCoord& b) const;
   [[nodiscard]] float cellSumChecked(int ix, int iy, int itheta) const;
-  void buildOffsets(const BrickField& field);
+  void markLayers(const BrickField& field);
+  void buildOffsets();
   float cellSum(int ix, int iy, int itheta) const;
   // Integer path: where cell (ix, iy)'s reads start (offsets_ are relative to it).
   [[nodiscard]] const float* rowBase(int ix, int iy) const {

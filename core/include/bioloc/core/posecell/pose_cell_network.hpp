@@ -10,6 +10,7 @@
 #include "bioloc/core/posecell/detail/axis_pass.hpp"
 #include "bioloc/core/posecell/detail/brick_field.hpp"
 #include "bioloc/core/posecell/detail/gaussian_spread.hpp"
+#include "bioloc/core/posecell/detail/global_start_search.hpp"
 #include "bioloc/core/posecell/observation_model.hpp"
 #include "bioloc/core/posecell/packet_estimator.hpp"
 #include "bioloc/core/posecell/path_integrator.hpp"
@@ -55,13 +56,27 @@ class PoseCellNetwork {
   void initializeGaussian(const Pose2D& mean, double sigma_xy, double sigma_theta);
   /// @brief Uniform over the free cells (see posecell::freeCells()); returns the count.
   std::size_t initializeUniform(const std::vector<std::uint8_t>& free_cells);
+  /// @brief A global start: the uniform belief over the free cells, weighed by the next
+  /// step's scan. With params().global_start_floor > 0 the belief is kept implicit until
+  /// then, and that step seeds only the cells a coarse-to-fine search keeps (see
+  /// posecell::GlobalStartSearch), with the activity the full belief would give them;
+  /// steps without a usable scan leave it pending (motion does not change a uniform
+  /// belief). With 0 it is initializeUniform(). Returns the number of free cells.
+  std::size_t startGlobal(const std::vector<std::uint8_t>& free_cells);
+  /// @brief Whether a global start waits for its first scan (see startGlobal()).
+  [[nodiscard]] bool globalStartPending() const { return global_pending_; }
+  /// @brief Counts of the last coarse-to-fine global start.
+  [[nodiscard]] const posecell::GlobalStartStats& globalStartStats() const {
+    return global_search_.stats();
+  }
   /// @brief Adds energy at a pose, trilinearly over the 2x2x2 surrounding cells (the hook
   /// for local view cells).
   void inject(const Pose2D& pose, double energy);
 
   /// @brief Eq. 3: shift by an odometry step given in the robot frame.
   void integratePath(const Pose2D& motion);
-  /// @brief Eqs. 4-5 with sharpening: PC *= (p / max p)^gamma.
+  /// @brief Eqs. 4-5 with sharpening: PC *= (p / max p)^gamma (on a pending global start:
+  /// its kept cells, see startGlobal()).
   posecell::ObservationOutcome observe(const LaserScan& scan);
   /// @brief Local excitation: PC += s_e (G_e * PC).
   void excite();
@@ -85,10 +100,13 @@ class PoseCellNetwork {
   [[nodiscard]] const posecell::BrickField& activity() const { return field_; }
   /// @brief Mutable activity (tests and tools set it directly).
   [[nodiscard]] posecell::BrickField& activity() { return field_; }
-  /// @brief Whether no cell is active.
-  [[nodiscard]] bool empty() const { return field_.empty(); }
-  /// @brief Number of active (nonzero) cells.
-  [[nodiscard]] std::size_t activeCellCount() const { return field_.activeCellCount(); }
+  /// @brief Whether no cell is active and no global start is pending.
+  [[nodiscard]] bool empty() const { return field_.empty() && !global_pending_; }
+  /// @brief Number of active (nonzero) cells; while a global start is pending, every free
+  /// cell of its implicit belief counts (plus those the field holds, e.g. injections).
+  [[nodiscard]] std::size_t activeCellCount() const {
+    return field_.activeCellCount() + (global_pending_ ? pending_cells_ : 0);
+  }
   /// @brief The packet of the last estimatePacket().
   [[nodiscard]] const posecell::PacketEstimate& lastPacket() const { return packet_; }
   /// @brief Stage timings of the last step().
@@ -108,6 +126,16 @@ class PoseCellNetwork {
   posecell::PacketEstimator estimator_;
   posecell::PacketEstimate packet_;
   PoseCellStageTimings timings_;
+  // Global start (startGlobal()): the search, its pooled grids built on the first start.
+  posecell::GlobalStartSearch global_search_;
+  bool global_search_ready_ = false;
+  bool global_pending_ = false;
+  std::size_t pending_cells_ = 0;  // free cells of the pending belief
+  float uniform_value_ = 0.0f;     // each free cell's activity in the uniform belief
+  std::vector<posecell::ScoredCell> kept_;
+  std::vector<posecell::CellIndex3> seeds_;
+
+  posecell::ObservationOutcome observeGlobalStart(const LaserScan& scan);
 };
 
 }  // namespace bioloc

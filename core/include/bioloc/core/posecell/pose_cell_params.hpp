@@ -62,6 +62,14 @@ struct PoseCellParams {
   /// start (docs/ROBUSTNESS.md). It bounds the steady state: the first step after a global
   /// start still runs on every free cell.
   std::size_t max_active_cells = std::size_t{1} << 24;
+  /// @brief A global start seeds activity only on the free cells whose first-scan activity
+  /// (p / max p)^gamma reaches this fraction of the best cell's (found coarse to fine on
+  /// max-pooled likelihood grids, exactly as scoring every free cell would find them; at
+  /// most max_active_cells of them, the strongest). The cells left out hold less than a
+  /// thousandth of prune_fraction at the default, far below what the step keeps. 0 scores
+  /// and seeds every free cell (the former global start: time and memory linear in the
+  /// free area).
+  double global_start_floor = 1e-6;
   /// @brief Packets (connected components) are formed by the cells at or above this
   /// fraction of the maximum; cells below it count towards no packet.
   double packet_threshold_fraction = 0.02;

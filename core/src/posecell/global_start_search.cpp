@@ -1,0 +1,224 @@
+#include "bioloc/core/posecell/detail/global_start_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "bioloc/core/detail/parallel_loops.hpp"
+
+namespace bioloc::posecell {
+namespace {
+
+// Blocks popped and expanded together (their children are bounded in parallel). The batch
+// is chosen from the bounds alone, so its size changes the work, never the kept cells.
+constexpr std::size_t kBatch = 256;
+// Blocks per task when bounding the coarsest level, and batch blocks per task.
+constexpr std::size_t kTopGrain = 64;
+constexpr std::size_t kBatchGrain = 8;
+// Children of a block: 2 x 2 blocks of the level below, same theta layer.
+constexpr int kChildren = 4;
+
+}  // namespace
+
+GlobalStartSearch::GlobalStartSearch(const LikelihoodGrid& grid, const ObservationModel& model,
+                                     const PoseCellGeometry& cells)
+    : cells_(cells),
+      pooled_(grid, std::max(1, ceilLog2(model.readSpan(1 << kTopLevel)))),
+      top_level_(kTopLevel) {}
+
+void GlobalStartSearch::setFreeCells(const std::vector<std::uint8_t>& free) {
+  free_.assign(static_cast<std::size_t>(top_level_) + 1, {});
+  level_nx_.assign(free_.size(), 0);
+  level_ny_.assign(free_.size(), 0);
+  free_[0] = free;
+  level_nx_[0] = cells_.nx;
+  level_ny_[0] = cells_.ny;
+  free_xy_ = static_cast<std::size_t>(std::count(free.begin(), free.end(), std::uint8_t{1}));
+  for (std::size_t k = 1; k < free_.size(); ++k) {
+    const int cnx = level_nx_[k - 1];
+    const int cny = level_ny_[k - 1];
+    const int nx = (cnx + 1) / 2;
+    const int ny = (cny + 1) / 2;
+    level_nx_[k] = nx;
+    level_ny_[k] = ny;
+    std::vector<std::uint8_t>& out = free_[k];
+    out.assign(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), 0);
+    const std::vector<std::uint8_t>& below = free_[k - 1];
+    for (int y = 0; y < cny; ++y) {
+      for (int x = 0; x < cnx; ++x) {
+        if (below[static_cast<std::size_t>(y) * cnx + x] != 0) {
+          out[static_cast<std::size_t>(y / 2) * nx + x / 2] = 1;
+        }
+      }
+    }
+  }
+}
+
+bool GlobalStartSearch::blockFree(int level, std::int64_t bx, std::int64_t by) const {
+  const auto k = static_cast<std::size_t>(level);
+  if (bx >= level_nx_[k] || by >= level_ny_[k]) return false;
+  return free_[k][static_cast<std::size_t>(by) * static_cast<std::size_t>(level_nx_[k]) +
+                  static_cast<std::size_t>(bx)] != 0;
+}
+
+double GlobalStartSearch::boundOf(const ObservationModel& model, int level, std::uint32_t bx,
+                                  std::uint32_t by, int itheta) const {
+  const int ix0 = static_cast<int>(bx) << level;
+  const int iy0 = static_cast<int>(by) << level;
+  const int ix1 = std::min(cells_.nx - 1, ix0 + (1 << level) - 1);
+  const int iy1 = std::min(cells_.ny - 1, iy0 + (1 << level) - 1);
+  const std::uint64_t quanta = model.blockBound(pooled_, ix0, iy0, ix1, iy1, itheta);
+  return static_cast<double>(quanta) * pooled_.quantum() * slack_;
+}
+
+bool GlobalStartSearch::run(ObservationModel& model, const LaserScan& scan, std::size_t max_beams,
+                            double ratio, std::size_t max_cells, std::vector<ScoredCell>& kept) {
+  kept.clear();
+  stats_ = GlobalStartStats{};
+  stats_.free_cells = free_xy_ * static_cast<std::size_t>(cells_.ntheta);
+  const std::size_t beams = model.prepareAllLayers(scan, max_beams);
+  if (beams == 0) return false;
+  ratio_ = ratio;
+  // A float sum of n terms lies within n units of rounding (2^-24 each) of the exact sum.
+  slack_ = 1.0 + static_cast<double>(beams + 2) * std::ldexp(1.0, -23);
+  leaves_.clear();
+  best_ = 0.0f;
+  cap_score_ = 0.0f;
+  capped_ = false;
+  seedTopLevel(model);
+  for (;;) {
+    const double t = threshold();
+    batch_.clear();
+    while (!heap_.empty() && batch_.size() < kBatch && heap_.front().bound >= t &&
+           heap_.front().bound > 0.0) {
+      std::pop_heap(heap_.begin(), heap_.end(), lowerPriority);
+      batch_.push_back(heap_.back());
+      heap_.pop_back();
+    }
+    if (batch_.empty()) break;
+    expandBatch(model);
+    mergeBatch();
+    if (max_cells != 0) capLeaves(max_cells);
+  }
+  heap_.clear();
+  const double t = threshold();
+  for (const ScoredCell& c : leaves_) {
+    if (c.score > 0.0f && static_cast<double>(c.score) >= t) kept.push_back(c);
+  }
+  if (max_cells != 0 && kept.size() > max_cells) {
+    std::sort(kept.begin(), kept.end(), [](const ScoredCell& a, const ScoredCell& b) {
+      if (a.score != b.score) return a.score > b.score;
+      if (a.itheta != b.itheta) return a.itheta < b.itheta;
+      if (a.iy != b.iy) return a.iy < b.iy;
+      return a.ix < b.ix;
+    });
+    kept.resize(max_cells);
+  }
+  std::sort(kept.begin(), kept.end(), [](const ScoredCell& a, const ScoredCell& b) {
+    if (a.itheta != b.itheta) return a.itheta < b.itheta;
+    if (a.iy != b.iy) return a.iy < b.iy;
+    return a.ix < b.ix;
+  });
+  stats_.kept = kept.size();
+  return true;
+}
+
+bool GlobalStartSearch::lowerPriority(const Node& a, const Node& b) {
+  if (a.bound != b.bound) return a.bound < b.bound;
+  if (a.level != b.level) return a.level > b.level;
+  if (a.itheta != b.itheta) return a.itheta > b.itheta;
+  if (a.by != b.by) return a.by > b.by;
+  return a.bx > b.bx;
+}
+
+void GlobalStartSearch::seedTopLevel(const ObservationModel& model) {
+  const auto k = static_cast<std::size_t>(top_level_);
+  std::vector<std::uint32_t> blocks;  // free blocks of the coarsest level, packed y * nx + x
+  for (std::size_t i = 0; i < free_[k].size(); ++i) {
+    if (free_[k][i] != 0) blocks.push_back(static_cast<std::uint32_t>(i));
+  }
+  const auto nx = static_cast<std::uint32_t>(level_nx_[k]);
+  const std::size_t count = blocks.size() * static_cast<std::size_t>(cells_.ntheta);
+  heap_.resize(count);
+  parallelFor(count, kTopGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i != end; ++i) {
+      Node& n = heap_[i];
+      const std::uint32_t b = blocks[i % blocks.size()];
+      n.bx = b % nx;
+      n.by = b / nx;
+      n.itheta = static_cast<std::uint16_t>(i / blocks.size());
+      n.level = static_cast<std::uint8_t>(top_level_);
+      n.bound = boundOf(model, top_level_, n.bx, n.by, n.itheta);
+    }
+  });
+  stats_.bounded += count;
+  std::make_heap(heap_.begin(), heap_.end(), lowerPriority);
+}
+
+void GlobalStartSearch::expandBatch(const ObservationModel& model) {
+  children_.assign(batch_.size() * kChildren, Child{});
+  parallelFor(batch_.size(), kBatchGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t j = begin; j != end; ++j) {
+      const Node& parent = batch_[j];
+      const int level = parent.level - 1;
+      for (int c = 0; c < kChildren; ++c) {
+        const std::uint32_t bx = parent.bx * 2 + static_cast<std::uint32_t>(c & 1);
+        const std::uint32_t by = parent.by * 2 + static_cast<std::uint32_t>(c >> 1);
+        if (!blockFree(level, bx, by)) continue;
+        Child& out = children_[j * kChildren + static_cast<std::size_t>(c)];
+        out.valid = true;
+        out.node = Node{0.0, bx, by, parent.itheta, static_cast<std::uint8_t>(level)};
+        if (level == 0) {
+          // The exact score, stored in the bound's place.
+          out.node.bound =
+              model.cellScore(static_cast<int>(bx), static_cast<int>(by), parent.itheta);
+        } else {
+          // The parent's bound holds for the child's cells too.
+          out.node.bound = std::min(parent.bound, boundOf(model, level, bx, by, parent.itheta));
+        }
+      }
+    }
+  });
+}
+
+void GlobalStartSearch::mergeBatch() {
+  const double t = threshold();
+  for (const Child& c : children_) {
+    if (!c.valid) continue;
+    const Node& n = c.node;
+    if (n.level == 0) {
+      ++stats_.scored;
+      const auto score = static_cast<float>(n.bound);
+      best_ = std::max(best_, score);
+      if (score > 0.0f && n.bound >= t) {
+        leaves_.push_back(ScoredCell{score, static_cast<int>(n.bx), static_cast<int>(n.by),
+                                     static_cast<int>(n.itheta)});
+      }
+      continue;
+    }
+    ++stats_.bounded;
+    if (n.bound >= t && n.bound > 0.0) {
+      heap_.push_back(n);
+      std::push_heap(heap_.begin(), heap_.end(), lowerPriority);
+    }
+  }
+}
+
+double GlobalStartSearch::threshold() const {
+  const double floor = ratio_ * static_cast<double>(best_);
+  return capped_ ? std::max(floor, static_cast<double>(cap_score_)) : floor;
+}
+
+void GlobalStartSearch::capLeaves(std::size_t max_cells) {
+  // Dropping below the max_cells-th best found so far is safe: the true max_cells-th best
+  // is at least as high. Compacting once a quarter more has gathered keeps this linear.
+  if (leaves_.size() < max_cells + std::max<std::size_t>(max_cells / 4, 1024)) return;
+  std::nth_element(leaves_.begin(), leaves_.begin() + static_cast<std::ptrdiff_t>(max_cells - 1),
+                   leaves_.end(),
+                   [](const ScoredCell& a, const ScoredCell& b) { return a.score > b.score; });
+  cap_score_ = leaves_[max_cells - 1].score;
+  capped_ = true;
+  std::erase_if(leaves_, [&](const ScoredCell& c) { return c.score < cap_score_; });
+}
+
+}  // namespace bioloc::posecell
