@@ -13,6 +13,7 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -27,6 +28,7 @@
 #include "bioloc/core/map_localizer.hpp"
 #include "bioloc/core/mcl/free_space_sampler.hpp"
 #include "bioloc/core/posecell/activity_init.hpp"
+#include "bioloc/core/posecell/pose_cell_localizer.hpp"
 #include "bioloc/core/posecell/pose_cell_network.hpp"
 #include "bioloc/frontend/carmen_writer.hpp"
 #include "bioloc/io/output_directory.hpp"
@@ -216,6 +218,91 @@ void BM_TrackingUpdateStreetMap(benchmark::State& state) {
   runTracking(state, streetMap(), streetMapDrive());
 }
 
+// A global start (no prior) with the robot at the street's start: the pose-cell engine's
+// first update after initializeGlobal() (which builds the pooled grids: setup, not timed),
+// coarse to fine or, with state.range(1) != 0, scoring every free cell
+// (global_start_floor = 0, the former start). Counters: the cells scored and kept, and
+// whether the estimate after that update is within kConvergedXy / kConvergedTheta.
+constexpr double kConvergedXy = 0.3;     // metres
+constexpr double kConvergedTheta = 0.1;  // radians
+
+bool closeTo(const bioloc::Pose2D& estimate, const bioloc::Pose2D& truth) {
+  return std::hypot(estimate.x - truth.x, estimate.y - truth.y) < kConvergedXy &&
+         std::abs(bioloc::wrapAngle(estimate.theta - truth.theta)) < kConvergedTheta;
+}
+
+std::unique_ptr<bioloc::MapLocalizer> globalStart(const benchmark::State& state,
+                                                  const bioloc::OccupancyGrid& map) {
+  bioloc::LocalizationConfig config;
+  if (state.range(1) != 0) config.posecell.network.global_start_floor = 0.0;
+  auto localizer = bioloc::makeLocalizer(LocalizationMethod::PoseCell, config, map);
+  localizer->initializeGlobal();
+  return localizer;
+}
+
+void runGlobalStartFirstUpdate(benchmark::State& state, const bioloc::OccupancyGrid& map,
+                               const TrackedDrive& drive) {
+  const auto limit = threadLimit(state);
+  bool converged = true;
+  bioloc::posecell::GlobalStartStats stats;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto localizer = globalStart(state, map);
+    state.ResumeTiming();
+    const bioloc::PoseEstimate e = localizer->update(drive.motions[0], drive.scans[0]);
+    state.PauseTiming();
+    converged = converged && closeTo(e.pose, bench::streetPose(1, kStep));
+    stats = localizer->poseCells()->network().globalStartStats();
+    localizer.reset();  // freed untimed
+    state.ResumeTiming();
+  }
+  state.counters["free_cells"] = static_cast<double>(stats.free_cells);
+  state.counters["scored"] = static_cast<double>(stats.scored);
+  state.counters["bounded"] = static_cast<double>(stats.bounded);
+  state.counters["kept"] = static_cast<double>(stats.kept);
+  state.counters["converged"] = converged ? 1.0 : 0.0;
+  state.SetLabel(state.range(1) != 0 ? "exhaustive" : "coarse-to-fine");
+}
+
+void BM_GlobalStartFirstUpdate(benchmark::State& state) {
+  runGlobalStartFirstUpdate(state, largeMap(), largeMapDrive());
+}
+
+void BM_GlobalStartFirstUpdateStreetMap(benchmark::State& state) {
+  runGlobalStartFirstUpdate(state, streetMap(), streetMapDrive());
+}
+
+// From the global start's first update until the estimate is within kConvergedXy /
+// kConvergedTheta of the truth (at most the drive's forward half); counter: scans taken.
+void BM_GlobalStartToConvergence(benchmark::State& state) {
+  const auto limit = threadLimit(state);
+  const TrackedDrive& drive = largeMapDrive();
+  double scans = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto localizer = globalStart(state, largeMap());
+    state.ResumeTiming();
+    scans = -1.0;  // never within kTrackedSteps scans
+    for (int k = 0; k < kTrackedSteps; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      if (closeTo(localizer->update(drive.motions[i], drive.scans[i]).pose,
+                  bench::streetPose(k + 1, kStep))) {
+        scans = k + 1;
+        break;
+      }
+    }
+    state.PauseTiming();
+    localizer.reset();
+    state.ResumeTiming();
+  }
+  state.counters["scans"] = scans;
+}
+
+void threadsAndStarts(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"threads", "exhaustive"})->Args({1, 0})->Args({2, 0});
+  b->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
 void threads(benchmark::internal::Benchmark* b) {
   b->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 }
@@ -238,6 +325,11 @@ BENCHMARK(BM_MclFreeSpaceSampler)->Apply(threads);
 BENCHMARK(BM_MakeLocalizer)->Apply(threadsAndMethods)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TrackingUpdate)->Apply(threadsAndMethods)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TrackingUpdateStreetMap)->Apply(threadsAndMethods)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_GlobalStartFirstUpdate)->Apply(threadsAndStarts);
+// The exhaustive start needs 20 GB on the large map: it is timed on the street's crop only,
+// once per repetition (tens of seconds, 2 GB).
+BENCHMARK(BM_GlobalStartFirstUpdateStreetMap)->Apply(threadsAndStarts)->Args({2, 1})->Iterations(1);
+BENCHMARK(BM_GlobalStartToConvergence)->Apply(threadsAndStarts);
 
 // The end-to-end case: the map as map.yaml + map.pgm and a log of kCaseScans scans along
 // the street (ROBOTLASER1, odometry exact, 10 Hz). Start it with --initial-pose 30,125,0.

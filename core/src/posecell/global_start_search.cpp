@@ -23,7 +23,9 @@ constexpr int kChildren = 4;
 GlobalStartSearch::GlobalStartSearch(const LikelihoodGrid& grid, const ObservationModel& model,
                                      const PoseCellGeometry& cells)
     : cells_(cells),
-      pooled_(grid, std::max(1, ceilLog2(model.readSpan(1 << kTopLevel)))),
+      // From the window of the finest blocks (2 x 2 cells) to that of the coarsest.
+      pooled_(grid, std::max(1, ceilLog2(model.readSpan(2))),
+              std::max(1, ceilLog2(model.readSpan(1 << kTopLevel)))),
       top_level_(kTopLevel) {}
 
 void GlobalStartSearch::setFreeCells(const std::vector<std::uint8_t>& free) {
@@ -133,25 +135,31 @@ bool GlobalStartSearch::lowerPriority(const Node& a, const Node& b) {
 
 void GlobalStartSearch::seedTopLevel(const ObservationModel& model) {
   const auto k = static_cast<std::size_t>(top_level_);
-  std::vector<std::uint32_t> blocks;  // free blocks of the coarsest level, packed y * nx + x
-  for (std::size_t i = 0; i < free_[k].size(); ++i) {
-    if (free_[k][i] != 0) blocks.push_back(static_cast<std::uint32_t>(i));
-  }
-  const auto nx = static_cast<std::uint32_t>(level_nx_[k]);
-  const std::size_t count = blocks.size() * static_cast<std::size_t>(cells_.ntheta);
-  heap_.resize(count);
-  parallelFor(count, kTopGrain, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i != end; ++i) {
-      Node& n = heap_[i];
-      const std::uint32_t b = blocks[i % blocks.size()];
-      n.bx = b % nx;
-      n.by = b / nx;
-      n.itheta = static_cast<std::uint16_t>(i / blocks.size());
-      n.level = static_cast<std::uint8_t>(top_level_);
-      n.bound = boundOf(model, top_level_, n.bx, n.by, n.itheta);
+  const int nx = level_nx_[k];
+  const int ny = level_ny_[k];
+  const std::size_t rows = static_cast<std::size_t>(ny) * static_cast<std::size_t>(cells_.ntheta);
+  // Every block of every row (free or not: a row is bounded in one sweep), then the free ones.
+  top_sums_.resize(rows * static_cast<std::size_t>(nx));
+  parallelFor(rows, 1, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t row = begin; row != end; ++row) {
+      model.rowOfBlockBounds(pooled_, top_level_, static_cast<int>(row % ny), nx,
+                             static_cast<int>(row / ny),
+                             top_sums_.data() + row * static_cast<std::size_t>(nx));
     }
   });
-  stats_.bounded += count;
+  heap_.clear();
+  for (std::size_t row = 0; row < rows; ++row) {
+    const auto by = static_cast<std::uint32_t>(row % ny);
+    for (int bx = 0; bx < nx; ++bx) {
+      if (free_[k][static_cast<std::size_t>(by) * nx + bx] == 0) continue;
+      const double bound =
+          static_cast<double>(top_sums_[row * nx + bx]) * pooled_.quantum() * slack_;
+      heap_.push_back(Node{bound, static_cast<std::uint32_t>(bx), by,
+                           static_cast<std::uint16_t>(row / ny),
+                           static_cast<std::uint8_t>(top_level_)});
+    }
+  }
+  stats_.bounded += heap_.size();
   std::make_heap(heap_.begin(), heap_.end(), lowerPriority);
 }
 

@@ -369,6 +369,33 @@ std::uint64_t ObservationModel::blockBound(const PooledLikelihood& pooled, int i
   return sum;
 }
 
+void ObservationModel::rowOfBlockBounds(const PooledLikelihood& pooled, int level, int by,
+                                        int blocks, int itheta, std::uint64_t* sums) const {
+  const int side = 1 << level;
+  const int iy0 = by * side;
+  const int iy1 = std::min(cells_.ny - 1, iy0 + side - 1);
+  const int h = std::max(1, ceilLog2(static_cast<std::int64_t>(side - 1) * ratio_ + 1));
+  if (ratio_ == 0 || h > pooled.levels()) {
+    for (int bx = 0; bx < blocks; ++bx) {
+      const int ix0 = bx * side;
+      sums[bx] = blockBound(pooled, ix0, iy0, std::min(cells_.nx - 1, ix0 + side - 1), iy1, itheta);
+    }
+    return;
+  }
+  const std::size_t nb = beams_.size();
+  const auto t = static_cast<std::size_t>(itheta);
+  const std::int32_t* ox = offset_x_.data() + t * nb;
+  const std::int32_t* oy = offset_y_.data() + t * nb;
+  const std::int64_t step = static_cast<std::int64_t>(side) * ratio_;
+  const std::int64_t y0 = static_cast<std::int64_t>(iy0) * ratio_;
+  std::fill(sums, sums + blocks, std::uint64_t{0});
+  for (std::size_t k = 0; k < nb; ++k) {
+    const std::int64_t y = y0 + oy[k];
+    std::int64_t x = ox[k];
+    for (int bx = 0; bx < blocks; ++bx, x += step) sums[bx] += pooled.bound(x, y, h);
+  }
+}
+
 namespace {
 
 // acc[lx] += g[lx] for the 8 cells of a row: one beam's reads, consecutive floats.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "bioloc/core/detail/parallel_loops.hpp"
 #include "bioloc/core/error.hpp"
@@ -21,8 +23,12 @@ int ceilLog2(std::int64_t n) {
   return h;
 }
 
-PooledLikelihood::PooledLikelihood(const LikelihoodGrid& grid, int levels) {
-  if (levels < 1) throw ConfigError("pooled likelihood: at least one level is needed");
+PooledLikelihood::PooledLikelihood(const LikelihoodGrid& grid, int first, int last) {
+  if (first < 1 || last < first) {
+    throw ConfigError("pooled likelihood: levels " + std::to_string(first) + " .. " +
+                      std::to_string(last) + " are not 1 <= first <= last");
+  }
+  first_ = first;
   const GridGeometry& g = grid.geometry();
   width_ = g.width;
   height_ = g.height;
@@ -31,11 +37,15 @@ PooledLikelihood::PooledLikelihood(const LikelihoodGrid& grid, int levels) {
   // A quantum a hair above top / 255, so that 255 quanta bound the largest value.
   quantum_ = top > 0.0f ? static_cast<double>(top) / kQuanta * (1.0 + 1e-7) : 1.0;
   outside_ = quantize(grid.outside_value);
-  levels_.resize(static_cast<std::size_t>(levels));
-  buildFirstLevel(grid, levels_[0]);
-  for (int h = 1; h < levels; ++h) {
-    buildNextLevel(levels_[static_cast<std::size_t>(h - 1)], h,
-                   levels_[static_cast<std::size_t>(h)]);
+  levels_.resize(static_cast<std::size_t>(last - first + 1));
+  Level below;
+  buildFirstLevel(grid, below);
+  for (int h = 1; h <= last; ++h) {
+    Level next;
+    if (h < last) buildNextLevel(below, h, next);
+    // Level h + 1 is built: level h is kept (moved) or dropped.
+    if (h >= first) levels_[static_cast<std::size_t>(h - first)] = std::move(below);
+    below = std::move(next);
   }
 }
 
@@ -92,6 +102,7 @@ void PooledLikelihood::buildNextLevel(const Level& below, int h_below, Level& ou
 }
 
 std::uint32_t PooledLikelihood::bound(std::int64_t x, std::int64_t y, int h) const {
+  h = std::max(h, first_);
   const std::int64_t s = std::int64_t{1} << h;
   if (x + s <= 0 || y + s <= 0 || x >= width_ || y >= height_) return outside_;
   // The window's part on the grid starts at the clamped corner and ends no later than the
@@ -100,7 +111,7 @@ std::uint32_t PooledLikelihood::bound(std::int64_t x, std::int64_t y, int h) con
   const std::int64_t cx = std::max<std::int64_t>(x, 0);
   const std::int64_t cy = std::max<std::int64_t>(y, 0);
   const std::uint8_t inside =
-      levels_[static_cast<std::size_t>(h - 1)][static_cast<std::size_t>(cy * width_ + cx)];
+      levels_[static_cast<std::size_t>(h - first_)][static_cast<std::size_t>(cy * width_ + cx)];
   return clipped ? std::max(inside, outside_) : inside;
 }
 

@@ -185,7 +185,7 @@ TEST(PooledLikelihood, BoundsEveryWindowAndIsTightInside) {
   std::uniform_real_distribution<float> value(0.0f, 1.0f);
   for (float& v : grid.values.cells) v = value(rng) * value(rng);
   grid.outside_value = 0.2f;
-  const PooledLikelihood pooled(grid, 5);
+  const PooledLikelihood pooled(grid, 1, 5);
   std::uniform_int_distribution<int> corner(-40, 45);
   for (int trial = 0; trial < 4000; ++trial) {
     const int h = 1 + trial % 5;
@@ -216,7 +216,8 @@ TEST_P(GlobalStartOnRandomWorlds, BlockBoundsBoundEveryCellOfTheirBlock) {
     const RandomWorld w = makeWorld(seed, GetParam(), seed % 2 == 0 ? 0.25f : 0.0f);
     const PoseCellGeometry g = networkOf(w);
     ObservationModel model(shareGrid(w.field), g);
-    const PooledLikelihood pooled(w.field, std::max(1, ceilLog2(model.readSpan(32))));
+    const PooledLikelihood pooled(w.field, std::max(1, ceilLog2(model.readSpan(2))),
+                                  std::max(1, ceilLog2(model.readSpan(32))));
     ASSERT_GT(model.prepareAllLayers(w.scan, 90), 0u);
     std::mt19937 rng(seed);
     for (int trial = 0; trial < 300; ++trial) {

@@ -66,6 +66,12 @@ class ObservationModel {
   /// levels reach gets the largest possible bound (so it is never ruled out).
   [[nodiscard]] std::uint64_t blockBound(const PooledLikelihood& pooled, int ix0, int iy0, int ix1,
                                          int iy1, int itheta) const;
+  /// @brief blockBound() of every block of 2^level x 2^level cells of row `by` at layer
+  /// itheta (blocks bx = 0 .. blocks - 1, clipped at the network's edge) into sums[bx]; on
+  /// the integer path beam by beam along the row (each beam's look-ups then walk the
+  /// pooled level in order), bounding a clipped block by its full block's window.
+  void rowOfBlockBounds(const PooledLikelihood& pooled, int level, int by, int blocks, int itheta,
+                        std::uint64_t* sums) const;
   /// @brief The most grid cells, along x or y, that one beam's reads span over `cells`
   /// consecutive pose cells (the window the pooled levels must cover).
   [[nodiscard]] std::int64_t readSpan(int cells) const;

@@ -59,17 +59,17 @@ struct PoseCellParams {
   /// @brief Resource bound: after pruning, at most this many cells stay active, the
   /// strongest (the prune threshold is raised until the count fits); 0 means no cap. The
   /// default, 2^24 cells (64 MiB of float activity per copy), is above every bundled global
-  /// start (docs/ROBUSTNESS.md). It bounds the steady state: the first step after a global
-  /// start still runs on every free cell.
+  /// start (docs/ROBUSTNESS.md). A global start seeds at most this many cells (see
+  /// global_start_floor).
   std::size_t max_active_cells = std::size_t{1} << 24;
   /// @brief A global start seeds activity only on the free cells whose first-scan activity
   /// (p / max p)^gamma reaches this fraction of the best cell's (found coarse to fine on
-  /// max-pooled likelihood grids, exactly as scoring every free cell would find them; at
-  /// most max_active_cells of them, the strongest). The cells left out hold less than a
-  /// thousandth of prune_fraction at the default, far below what the step keeps. 0 scores
-  /// and seeds every free cell (the former global start: time and memory linear in the
-  /// free area).
-  double global_start_floor = 1e-6;
+  /// max-pooled likelihood grids, exactly the cells that scoring every free cell would
+  /// keep; at most max_active_cells of them, the strongest). The default equals the default
+  /// prune_fraction: a cell left out is below what pruning keeps before excitation even
+  /// starts (p below 0.5 max p at gamma 10). 0 scores and seeds every free cell (the former
+  /// global start: time and memory linear in the free area).
+  double global_start_floor = 1e-3;
   /// @brief Packets (connected components) are formed by the cells at or above this
   /// fraction of the maximum; cells below it count towards no packet.
   double packet_threshold_fraction = 0.02;

@@ -98,6 +98,7 @@ class GlobalStartSearch {
   double ratio_ = 0.0;
   double slack_ = 1.0;  // float rounding of a score, as a factor on the bound
   std::vector<Node> heap_;
+  std::vector<std::uint64_t> top_sums_;  // the coarsest level's bounds, row by row
   std::vector<Node> batch_;
   std::vector<Child> children_;
   std::vector<ScoredCell> leaves_;

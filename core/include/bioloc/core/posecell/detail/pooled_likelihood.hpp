@@ -20,16 +20,17 @@ namespace bioloc::posecell {
 class PooledLikelihood {
  public:
   PooledLikelihood() = default;
-  /// @brief Levels 1 .. `levels` of `grid` (levels >= 1), built in parallel (the same bytes
-  /// for any thread count).
-  PooledLikelihood(const LikelihoodGrid& grid, int levels);
+  /// @brief Levels `first` .. `last` of `grid` (1 <= first <= last), built in parallel (the
+  /// same bytes for any thread count); the levels below `first` are built and dropped.
+  PooledLikelihood(const LikelihoodGrid& grid, int first, int last);
 
   /// @brief The highest level built.
-  [[nodiscard]] int levels() const { return static_cast<int>(levels_.size()); }
+  [[nodiscard]] int levels() const { return first_ + static_cast<int>(levels_.size()) - 1; }
   /// @brief Likelihood per quantum (a bound of q quanta bounds the grid by q * quantum()).
   [[nodiscard]] double quantum() const { return quantum_; }
   /// @brief Quanta bounding the grid over [x, x + 2^h) x [y, y + 2^h), grid cells (any
-  /// integers, on or off the grid), for 1 <= h <= levels().
+  /// integers, on or off the grid), for h <= levels(); below the first level kept, that
+  /// level's larger window bounds it.
   [[nodiscard]] std::uint32_t bound(std::int64_t x, std::int64_t y, int h) const;
   /// @brief The smallest whole number of quanta at or above a likelihood value.
   [[nodiscard]] std::uint8_t quantize(float value) const;
@@ -42,8 +43,9 @@ class PooledLikelihood {
   int width_ = 0;
   int height_ = 0;
   double quantum_ = 1.0;
-  std::uint8_t outside_ = 0;   // the outside value, quantized
-  std::vector<Level> levels_;  // levels_[h - 1]: row-major, width_ x height_
+  std::uint8_t outside_ = 0;  // the outside value, quantized
+  int first_ = 1;
+  std::vector<Level> levels_;  // levels_[h - first_]: row-major, width_ x height_
 };
 
 /// @brief ceil(log2(n)) for n >= 1 (0 for n <= 1).
