@@ -41,6 +41,7 @@ void forEachPoseCellField(PoseCellSetup& s, Visit&& visit) {
   visit("prune_fraction", p.prune_fraction);
   visit("max_active_cells", p.max_active_cells);
   visit("global_start_floor", p.global_start_floor);
+  visit("global_start_search_above", p.global_start_search_above);
   visit("packet_threshold_fraction", p.packet_threshold_fraction);
   visit("kernel_truncation_sigmas", p.kernel_truncation_sigmas);
   visit("refinement", p.refinement);

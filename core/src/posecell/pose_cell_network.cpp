@@ -1,5 +1,6 @@
 #include "bioloc/core/posecell/pose_cell_network.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <utility>
@@ -56,7 +57,12 @@ std::size_t PoseCellNetwork::initializeUniform(const std::vector<std::uint8_t>& 
 }
 
 std::size_t PoseCellNetwork::startGlobal(const std::vector<std::uint8_t>& free_cells) {
-  if (params_.global_start_floor == 0.0) return initializeUniform(free_cells);
+  const auto free_xy =
+      static_cast<std::size_t>(std::count(free_cells.begin(), free_cells.end(), std::uint8_t{1}));
+  if (params_.global_start_floor == 0.0 ||
+      free_xy * static_cast<std::size_t>(geometry_.ntheta) <= params_.global_start_search_above) {
+    return initializeUniform(free_cells);
+  }
   if (!global_search_ready_) {
     global_search_ = posecell::GlobalStartSearch(observation_.grid(), observation_, geometry_);
     global_search_ready_ = true;

@@ -28,6 +28,8 @@ constexpr ParameterRange kUnitFraction{0.0, 1.0};
 constexpr ParameterRange kOpenFraction{0.0, 1.0, false, true};
 // One pose spreads trilinearly over 2x2x2 cells: a smaller cap would cut every injection.
 constexpr ParameterRange kMaxActiveCells{8.0, 4294967296.0};
+// The largest network PoseCellGeometry::covering() accepts.
+constexpr ParameterRange kGlobalStartSearchAbove{0.0, 17179869184.0};
 constexpr ParameterRange kKernelTruncation{1.0, 10.0};
 constexpr ParameterRange kRefinementIterations{0.0, 100.0};
 constexpr ParameterRange kRefinementGateXy{0.0, 10.0};
@@ -61,6 +63,8 @@ void validate(const PoseCellParams& p) {
                              " (or 0: no cap)");
   }
   check("global_start_floor", p.global_start_floor, kOpenFraction);
+  check("global_start_search_above", static_cast<double>(p.global_start_search_above),
+        kGlobalStartSearchAbove, "cells");
   check("packet_threshold_fraction", p.packet_threshold_fraction, kUnitFraction);
   check("kernel_truncation_sigmas", p.kernel_truncation_sigmas, kKernelTruncation);
   check("refinement_iterations", p.refinement_iterations, kRefinementIterations);

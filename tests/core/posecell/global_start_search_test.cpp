@@ -18,6 +18,7 @@
 #include "bioloc/core/likelihood_grid_builder.hpp"
 #include "bioloc/core/occupancy_grid.hpp"
 #include "bioloc/core/posecell/activity_init.hpp"
+#include "bioloc/core/posecell/pose_cell_localizer.hpp"
 #include "bioloc/core/posecell/pose_cell_network.hpp"
 
 namespace bioloc::posecell {
@@ -169,6 +170,13 @@ std::vector<std::tuple<int, int, int, float>> asTuples(const std::vector<ScoredC
   return out;
 }
 
+// Default parameters, but every global start searches (the random worlds are small).
+PoseCellParams searchingParams() {
+  PoseCellParams p;
+  p.global_start_search_above = 0;
+  return p;
+}
+
 PoseCellGeometry networkOf(const RandomWorld& w) {
   const PoseCellParams p;
   return PoseCellGeometry::covering(w.field.geometry(), p.cell_size_xy, p.cell_size_theta);
@@ -302,7 +310,7 @@ TEST(GlobalStartSearch, NetworkSeedsTheValuesOfAFullStart) {
     const RandomWorld w = makeWorld(seed, 0.05, 0.0f);
     PoseCellParams full_params;
     full_params.global_start_floor = 0.0;
-    const PoseCellParams fast_params;
+    const PoseCellParams fast_params = searchingParams();
     PoseCellNetwork full(w.field, full_params);
     PoseCellNetwork fast(w.field, fast_params);
     const std::vector<std::uint8_t> free = freeCells(full.geometry(), w.free);
@@ -332,7 +340,7 @@ TEST(GlobalStartSearch, NetworkSeedsTheValuesOfAFullStart) {
 
 TEST(GlobalStartSearch, AScanWithoutBeamsLeavesTheStartPending) {
   const RandomWorld w = makeWorld(5, 0.05, 0.0f);
-  PoseCellNetwork net(w.field, PoseCellParams{});
+  PoseCellNetwork net(w.field, searchingParams());
   net.startGlobal(freeCells(net.geometry(), w.free));
   LaserScan none = w.scan;
   std::fill(none.ranges.begin(), none.ranges.end(), std::numeric_limits<float>::infinity());
@@ -346,7 +354,7 @@ TEST(GlobalStartSearch, AScanWithoutBeamsLeavesTheStartPending) {
 
 TEST(GlobalStartSearch, AnInjectionBeforeTheFirstScanIsKept) {
   const RandomWorld w = makeWorld(7, 0.05, 0.0f);
-  PoseCellNetwork net(w.field, PoseCellParams{});
+  PoseCellNetwork net(w.field, searchingParams());
   net.startGlobal(freeCells(net.geometry(), w.free));
   net.inject(w.truth, 0.5);
   const std::size_t injected = net.activity().activeCellCount();
@@ -355,6 +363,51 @@ TEST(GlobalStartSearch, AnInjectionBeforeTheFirstScanIsKept) {
   // The injected cells sit at the true pose, so they match the scan and stay active.
   const CellIndex3 c = net.geometry().cellOf(w.truth);
   EXPECT_GT(net.activity().value(c.ix, c.iy, c.itheta), 0.0f);
+}
+
+TEST(GlobalStartSearch, ASmallStartIsScoredDensely) {
+  const RandomWorld w = makeWorld(8, 0.05, 0.0f);
+  PoseCellParams p;
+  PoseCellNetwork net(w.field, p);
+  const std::vector<std::uint8_t> free = freeCells(net.geometry(), w.free);
+  const std::size_t count = net.startGlobal(free);
+  ASSERT_LE(count, p.global_start_search_above);
+  EXPECT_FALSE(net.globalStartPending());
+  EXPECT_EQ(net.activity().activeCellCount(), count);  // every free cell, held
+  p.global_start_search_above = count - 1;
+  PoseCellNetwork searching(w.field, p);
+  EXPECT_EQ(searching.startGlobal(free), count);
+  EXPECT_TRUE(searching.globalStartPending());
+  EXPECT_EQ(searching.activity().activeCellCount(), 0u);  // implicit until the first scan
+}
+
+// A searching global start and a few full steps of the localizer: the same activity, bit
+// for bit, on 1 and 2 threads.
+TEST(GlobalStartSearch, LocalizerRunIsTheSameForOneAndTwoThreads) {
+  const RandomWorld w = makeWorld(12, 0.05, 0.0f);
+  const auto run = [&](int threads) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                                    static_cast<std::size_t>(threads));
+    PoseCellLocalizer loc(w.field, w.field, w.free, searchingParams());
+    loc.initializeGlobal();
+    std::mt19937 rng(9);
+    Pose2D truth = w.truth;
+    std::vector<float> cells;
+    for (int i = 0; i < 4; ++i) {
+      const Pose2D motion{0.05, 0.0, 0.02};
+      truth = compose(truth, motion);
+      loc.update(motion, castScan(w.map, truth, 180, 0.01, rng));
+    }
+    const BrickField& f = loc.network().activity();
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      cells.push_back(static_cast<float>(f.id(i)));
+      cells.insert(cells.end(), f.data(i), f.data(i) + kBrickCells);
+    }
+    return cells;
+  };
+  const std::vector<float> one = run(1);
+  ASSERT_FALSE(one.empty());
+  EXPECT_EQ(one, run(2));
 }
 
 }  // namespace

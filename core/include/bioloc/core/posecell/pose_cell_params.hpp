@@ -70,6 +70,12 @@ struct PoseCellParams {
   /// starts (p below 0.5 max p at gamma 10). 0 scores and seeds every free cell (the former
   /// global start: time and memory linear in the free area).
   double global_start_floor = 1e-3;
+  /// @brief A global start over more free cells (x, y and theta) than this uses the
+  /// coarse-to-fine search; a smaller one is scored densely, which is faster there (the
+  /// vectorized dense observation of the 1.2 M cells of a 16 x 12 m maze takes about as long
+  /// as bounding its blocks) and gives the same cells. The default, 2^22 cells, is a free
+  /// area of about 58 x 58 m. 0: always search.
+  std::size_t global_start_search_above = std::size_t{1} << 22;
   /// @brief Packets (connected components) are formed by the cells at or above this
   /// fraction of the maximum; cells below it count towards no packet.
   double packet_threshold_fraction = 0.02;
