@@ -63,6 +63,12 @@ TEST(ParameterRanges, OtherPoseCellBoundsNameTheirKey) {
   p.max_active_cells = 5;
   expectRangeError(p, validatePoseCells, "posecell.max_active_cells", "(or 0: no cap)");
   p = {};
+  p.global_start_floor = 1.0;
+  expectRangeError(p, validatePoseCells, "posecell.global_start_floor", "[0, 1)");
+  p = {};
+  p.global_start_search_above = std::size_t{1} << 35;
+  expectRangeError(p, validatePoseCells, "posecell.global_start_search_above", "[0, 17179869184]");
+  p = {};
   p.refinement_gate_theta = std::numeric_limits<double>::quiet_NaN();
   expectRangeError(p, validatePoseCells, "posecell.refinement_gate_theta", "[0, 3.14");
 }
