@@ -57,12 +57,12 @@ class PoseCellNetwork {
   /// @brief Uniform over the free cells (see posecell::freeCells()); returns the count.
   std::size_t initializeUniform(const std::vector<std::uint8_t>& free_cells);
   /// @brief A global start: the uniform belief over the free cells, weighed by the next
-  /// step's scan. With params().global_start_floor > 0 and more free cells than
-  /// params().global_start_search_above the belief is kept implicit until then, and that step seeds
-  /// only the cells a coarse-to-fine search keeps (see posecell::GlobalStartSearch), with the
-  /// activity the full belief would give them; steps without a usable scan leave it pending (motion
-  /// does not change a uniform belief). With 0 it is initializeUniform(). Returns the number of
-  /// free cells.
+  /// step's scan. With params().global_start_floor > 0 and more free cells (x, y, theta)
+  /// than params().global_start_search_above, the belief stays implicit until then, and
+  /// that step seeds only the cells a coarse-to-fine search keeps (posecell::
+  /// GlobalStartSearch), with the activity the full belief gives them; steps without a
+  /// usable scan leave it pending (motion does not change a uniform belief). Otherwise it
+  /// is initializeUniform(). Returns the number of free cells (x, y, theta).
   std::size_t startGlobal(const std::vector<std::uint8_t>& free_cells);
   /// @brief Whether a global start waits for its first scan (see startGlobal()).
   [[nodiscard]] bool globalStartPending() const { return global_pending_; }
