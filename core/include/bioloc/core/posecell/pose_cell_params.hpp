@@ -59,9 +59,23 @@ struct PoseCellParams {
   /// @brief Resource bound: after pruning, at most this many cells stay active, the
   /// strongest (the prune threshold is raised until the count fits); 0 means no cap. The
   /// default, 2^24 cells (64 MiB of float activity per copy), is above every bundled global
-  /// start (docs/ROBUSTNESS.md). It bounds the steady state: the first step after a global
-  /// start still runs on every free cell.
+  /// start (docs/ROBUSTNESS.md). A global start seeds at most this many cells (see
+  /// global_start_floor).
   std::size_t max_active_cells = std::size_t{1} << 24;
+  /// @brief A global start seeds activity only on the free cells whose first-scan activity
+  /// (p / max p)^gamma reaches this fraction of the best cell's (found coarse to fine on
+  /// max-pooled likelihood grids, exactly the cells that scoring every free cell would
+  /// keep; at most max_active_cells of them, the strongest). The default equals the default
+  /// prune_fraction: a cell left out is below what pruning keeps before excitation even
+  /// starts (p below 0.5 max p at gamma 10). 0 scores and seeds every free cell (the former
+  /// global start: time and memory linear in the free area).
+  double global_start_floor = 1e-3;
+  /// @brief A global start over more free cells (x, y and theta) than this uses the
+  /// coarse-to-fine search; a smaller one is scored densely, which is faster there (the
+  /// vectorized dense observation of the 1.2 M cells of a 16 x 12 m maze takes about as long
+  /// as bounding its blocks) and gives the same cells. The default, 2^22 cells, is a free
+  /// area of about 58 x 58 m. 0: always search.
+  std::size_t global_start_search_above = std::size_t{1} << 22;
   /// @brief Packets (connected components) are formed by the cells at or above this
   /// fraction of the maximum; cells below it count towards no packet.
   double packet_threshold_fraction = 0.02;
