@@ -4,8 +4,10 @@
 #include <utility>
 
 #include "bioloc/core/error.hpp"
+#include "bioloc/core/fit_curvature.hpp"
 #include "bioloc/core/likelihood_grid_builder.hpp"
 #include "bioloc/core/mcl/mcl_localizer.hpp"
+#include "bioloc/core/pose_covariance.hpp"
 #include "bioloc/core/posecell/pose_cell_localizer.hpp"
 
 namespace bioloc {
@@ -48,7 +50,11 @@ std::string_view methodName(LocalizationMethod method) {
 
 MapLocalizer::MapLocalizer(LocalizationMethod method, const LocalizationConfig& config,
                            const OccupancyGrid& map)
-    : method_(method), monitor_(config.status) {
+    : method_(method),
+      covariance_temperature_(method == LocalizationMethod::Mcl
+                                  ? config.status.mcl_covariance_temperature
+                                  : config.status.posecell_covariance_temperature),
+      monitor_(config.status) {
   validate(config.status);
   SharedLikelihoodGrid field;
   if (method == LocalizationMethod::Mcl) {
@@ -66,6 +72,7 @@ MapLocalizer::MapLocalizer(LocalizationMethod method, const LocalizationConfig& 
       method == LocalizationMethod::Mcl
           ? LikelihoodFieldParams{config.mcl.sigma_hit, config.mcl.likelihood_max_dist}
           : config.posecell.field;
+  field_ = field;
   fit_ = std::make_unique<ScanFit>(std::move(field), fit_field.sigma, fit_field.max_distance,
                                    config.status.inlier_distance, config.status.fit_beams);
   last_ = engine_->estimate();
@@ -95,7 +102,12 @@ PoseEstimate MapLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
     reinitializations_seen_ = engine_->reinitializations();
     monitor_.restart();
   }
-  monitor_.assess(estimate, motion, (*fit_)(estimate.pose, scan));
+  const double fit = (*fit_)(estimate.pose, scan);
+  // The engine's hypotheses as it raised them (before the monitor merges them).
+  estimate.covariance =
+      poseCovariance(fitCurvature(*field_, estimate.pose, fit_->endpointsX(), fit_->endpointsY()),
+                     covariance_temperature_, estimate.pose, estimate.hypotheses);
+  monitor_.assess(estimate, motion, fit);
   last_ = estimate;
   return estimate;
 }

@@ -26,7 +26,11 @@ ScanFit::ScanFit(SharedLikelihoodGrid field, double field_sigma, double field_ma
 
 double ScanFit::operator()(const Pose2D& pose, const LaserScan& scan) {
   posecell::selectBeams(scan, beams_, selected_);
-  if (selected_.empty()) return 0.0;
+  if (selected_.empty()) {
+    end_x_.clear();  // no endpoints of this scan, none of the last
+    end_y_.clear();
+    return 0.0;
+  }
   endpoints_.compute(scan, selected_, end_x_, end_y_);
   const double c = std::cos(pose.theta);
   const double s = std::sin(pose.theta);

@@ -131,6 +131,8 @@ void forEachStatusField(StatusParams& p, Visit&& visit) {
   visit("baseline_rate", p.baseline_rate);
   visit("fit_beams", p.fit_beams);
   visit("inlier_distance", p.inlier_distance);
+  visit("posecell_covariance_temperature", p.posecell_covariance_temperature);
+  visit("mcl_covariance_temperature", p.mcl_covariance_temperature);
 }
 
 struct EnumName {

@@ -37,7 +37,8 @@ enum class LocalizationMethod { PoseCell, Mcl };
 /// - update() before any initialization starts globally;
 /// - each update() returns the estimate (pose, 3×3 covariance, the belief's share), with
 ///   its status, its distinct hypotheses and the scan's fit, by one StatusMonitor whose
-///   rules (docs/CONFIDENCE.md) do not depend on the method;
+///   rules (docs/CONFIDENCE.md) do not depend on the method; the covariance is the scan
+///   fit's at the pose plus the hypotheses' spread (poseCovariance), by one rule too;
 /// - gate() is the method's UpdateGate, for callers that skip scans while the robot
 ///   stands still (LocalizationDriver applies it to odometry poses).
 /// No file I/O happens in any call. One thread drives one localizer.
@@ -83,7 +84,10 @@ class MapLocalizer final : public Localizer {
   PoseCellLocalizer* posecell_ = nullptr;
   MclLocalizer* mcl_ = nullptr;
   bool initialized_ = false;
-  // The method's smooth likelihood field scores the fit, so no grid is built twice.
+  double covariance_temperature_;  // the method's, from StatusParams
+  // The method's smooth likelihood field scores the fit and its curvature, so no grid is
+  // built twice.
+  SharedLikelihoodGrid field_;
   std::unique_ptr<ScanFit> fit_;
   StatusMonitor monitor_;
   std::size_t reinitializations_seen_ = 0;

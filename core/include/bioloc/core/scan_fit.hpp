@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "bioloc/core/laser_scan.hpp"
@@ -29,6 +30,12 @@ class ScanFit {
   /// @brief The share, in [0, 1], of the scan's selected endpoints near the map at `pose`;
   /// 0 for a scan without valid beams.
   [[nodiscard]] double operator()(const Pose2D& pose, const LaserScan& scan);
+
+  /// @brief The selected endpoints of the last call's scan, robot frame (m): the same
+  /// ones then measure the fit's curvature (fitInformation).
+  [[nodiscard]] std::span<const double> endpointsX() const { return end_x_; }
+  /// @brief See endpointsX().
+  [[nodiscard]] std::span<const double> endpointsY() const { return end_y_; }
 
  private:
   SharedLikelihoodGrid field_;

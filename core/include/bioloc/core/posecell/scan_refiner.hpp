@@ -34,7 +34,8 @@ class ScanRefiner {
   /// @brief A refiner on a copy of `field`.
   explicit ScanRefiner(const LikelihoodGrid& field) : ScanRefiner(shareGrid(field)) {}
 
-  /// @brief Bilinear value of F at a world point; its gradient (per metre) into gx, gy.
+  /// @brief Bilinear value of F at a world point; its gradient (per metre) into gx, gy
+  /// (interpolateField).
   double sample(double x, double y, double& gx, double& gy) const;
 
   /// @brief Refines `start` against the scan's beams (the same subsampling as the
@@ -46,8 +47,6 @@ class ScanRefiner {
   [[nodiscard]] double score(const Pose2D& pose) const;
 
  private:
-  [[nodiscard]] float cellValue(int ix, int iy) const;
-
   SharedLikelihoodGrid field_ = shareGrid({});
   std::vector<std::size_t> beams_;
   BeamEndpoints endpoints_;

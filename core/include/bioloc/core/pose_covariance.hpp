@@ -1,0 +1,33 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "bioloc/core/fit_curvature.hpp"
+#include "bioloc/core/hypothesis.hpp"
+#include "bioloc/core/pose2d.hpp"
+
+namespace bioloc {
+
+/// @brief The information (1/m², 1/rad²) that every direction gets on top of the fit's:
+/// a direction the scan does not constrain at all (no endpoint near a wall) keeps a
+/// finite, very wide variance, temperature · residual · 1e6, instead of a singular matrix.
+inline constexpr double kFitInformationFloor = 1e-6;
+
+/// @brief The covariance of a reported pose, the same rule for both methods
+/// (docs/CONFIDENCE.md, "The covariance"):
+///
+///   C = temperature · r² · (I + floor)⁻¹ + S
+///
+/// - I and r² are the scan fit's curvature and mean squared residual at `pose`
+///   (fitCurvature): a Laplace approximation of the tempered fit likelihood
+///   exp(-mean (1 - F)² / (2 · temperature · r²)), wide along a corridor, tight in a corner;
+/// - S is the spread of the belief's hypotheses about `pose`, Σ wᵢ dᵢ dᵢᵀ / Σ wᵢ with
+///   dᵢ the hypothesis mean minus the pose (heading wrapped): zero for one sharp packet
+///   or cluster at the pose, the distance between the places for a belief split between
+///   them. Empty or weightless hypotheses add nothing.
+///
+/// `temperature` (> 0) is the method's calibrated scale (StatusParams). Allocates nothing.
+[[nodiscard]] Eigen::Matrix3d poseCovariance(const FitCurvature& fit, double temperature,
+                                             const Pose2D& pose, const HypothesisList& hypotheses);
+
+}  // namespace bioloc

@@ -1,0 +1,38 @@
+#include "bioloc/core/pose_covariance.hpp"
+
+#include <Eigen/Cholesky>
+
+namespace bioloc {
+namespace {
+
+Eigen::Matrix3d fitCovariance(const FitCurvature& fit, double temperature) {
+  Eigen::Matrix3d information = fit.information;
+  information.diagonal().array() += kFitInformationFloor;
+  // Positive definite by the floor: J Jᵀ sums are positive semi-definite.
+  const Eigen::Matrix3d inverse = information.ldlt().solve(Eigen::Matrix3d::Identity());
+  return temperature * fit.mean_squared_residual * inverse;
+}
+
+Eigen::Matrix3d hypothesisSpread(const Pose2D& pose, const HypothesisList& hypotheses) {
+  Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+  double total = 0.0;
+  for (const Hypothesis& h : hypotheses) {
+    const Eigen::Vector3d d(h.pose.x - pose.x, h.pose.y - pose.y,
+                            wrapAngle(h.pose.theta - pose.theta));
+    spread.noalias() += h.weight * d * d.transpose();
+    total += h.weight;
+  }
+  return total > 0.0 ? Eigen::Matrix3d(spread / total) : spread;
+}
+
+}  // namespace
+
+Eigen::Matrix3d poseCovariance(const FitCurvature& fit, double temperature, const Pose2D& pose,
+                               const HypothesisList& hypotheses) {
+  Eigen::Matrix3d covariance = fitCovariance(fit, temperature) + hypothesisSpread(pose, hypotheses);
+  // Symmetric to the last bit, whatever the solver's rounding.
+  covariance = (0.5 * (covariance + covariance.transpose())).eval();
+  return covariance;
+}
+
+}  // namespace bioloc
