@@ -4,8 +4,9 @@
 
 namespace bioloc {
 
-LocalizationDriver::LocalizationDriver(Localizer& localizer, const UpdateGate& gate)
-    : localizer_(localizer), gate_(gate) {}
+LocalizationDriver::LocalizationDriver(Localizer& localizer, const UpdateGate& gate,
+                                       const OdometryNoise& noise)
+    : localizer_(localizer), gate_(gate), noise_(noise) {}
 
 StampedPose LocalizationDriver::processScan(const Pose2D& odom_pose, const LaserScan& scan) {
   ++scans_;
@@ -13,7 +14,13 @@ StampedPose LocalizationDriver::processScan(const Pose2D& odom_pose, const Laser
   // localizers' motion models take.
   const Pose2D motion = has_update_ ? between(last_update_odom_, odom_pose) : Pose2D{};
   last_scan_updated_ = !has_update_ || gate_.admits(motion);
-  if (!last_scan_updated_) return {scan.stamp, compose(last_estimate_.pose, motion)};
+  if (!last_scan_updated_) {
+    current_estimate_ = last_estimate_;
+    current_estimate_.pose = compose(last_estimate_.pose, motion);
+    current_estimate_.covariance =
+        propagateByOdometry(last_estimate_.covariance, last_estimate_.pose, motion, noise_);
+    return {scan.stamp, current_estimate_.pose};
+  }
 
   const auto start = std::chrono::steady_clock::now();
   last_estimate_ = localizer_.update(motion, scan);
@@ -22,6 +29,7 @@ StampedPose LocalizationDriver::processScan(const Pose2D& odom_pose, const Laser
   ++updates_;
   has_update_ = true;
   last_update_odom_ = odom_pose;
+  current_estimate_ = last_estimate_;
   return {scan.stamp, last_estimate_.pose};
 }
 

@@ -51,9 +51,7 @@ std::string_view methodName(LocalizationMethod method) {
 MapLocalizer::MapLocalizer(LocalizationMethod method, const LocalizationConfig& config,
                            const OccupancyGrid& map)
     : method_(method),
-      covariance_temperature_(method == LocalizationMethod::Mcl
-                                  ? config.status.mcl_covariance_temperature
-                                  : config.status.posecell_covariance_temperature),
+      covariance_temperature_(config.status.covariance_temperature),
       monitor_(config.status) {
   validate(config.status);
   SharedLikelihoodGrid field;

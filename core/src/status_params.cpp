@@ -23,6 +23,7 @@ constexpr ParameterRange kBaselineRate{0.0, 1.0, true};
 constexpr ParameterRange kFitBeams{3.0, 100000.0};
 constexpr ParameterRange kInlierDistance{0.0, 10.0, true};
 constexpr ParameterRange kTemperature{0.0, 1000.0, true};
+constexpr ParameterRange kOdometryNoise{0.0, 10.0};
 
 constexpr ParameterSection check{"status"};
 
@@ -42,8 +43,9 @@ void validate(const StatusParams& p) {
   check("baseline_rate", p.baseline_rate, kBaselineRate);
   check("fit_beams", static_cast<double>(p.fit_beams), kFitBeams);
   check("inlier_distance", p.inlier_distance, kInlierDistance, "m");
-  check("posecell_covariance_temperature", p.posecell_covariance_temperature, kTemperature);
-  check("mcl_covariance_temperature", p.mcl_covariance_temperature, kTemperature);
+  check("covariance_temperature", p.covariance_temperature, kTemperature);
+  check("odometry_xy_noise", p.odometry_xy_noise, kOdometryNoise, "m/m");
+  check("odometry_yaw_noise", p.odometry_yaw_noise, kOdometryNoise, "rad/m");
 }
 
 }  // namespace bioloc

@@ -131,8 +131,9 @@ void forEachStatusField(StatusParams& p, Visit&& visit) {
   visit("baseline_rate", p.baseline_rate);
   visit("fit_beams", p.fit_beams);
   visit("inlier_distance", p.inlier_distance);
-  visit("posecell_covariance_temperature", p.posecell_covariance_temperature);
-  visit("mcl_covariance_temperature", p.mcl_covariance_temperature);
+  visit("covariance_temperature", p.covariance_temperature);
+  visit("odometry_xy_noise", p.odometry_xy_noise);
+  visit("odometry_yaw_noise", p.odometry_yaw_noise);
 }
 
 struct EnumName {

@@ -49,7 +49,8 @@ LocalizationRunLoop::LocalizationRunLoop(const OccupancyGrid& map,
     : options_(options),
       start_(start),
       localizer_(startLocalizer(map, options)),
-      driver_(*localizer_, localizer_->gate()),
+      driver_(*localizer_, localizer_->gate(),
+              {options.config.status.odometry_xy_noise, options.config.status.odometry_yaw_noise}),
       next_report_(options.progress_interval) {
   result_.setup_seconds = secondsSince(start_);
 }
@@ -59,8 +60,7 @@ const StampedPose& LocalizationRunLoop::feed(const Pose2D& odometry, const Laser
   const std::size_t updates_before = driver_.updates();
   result_.trajectory.push_back(driver_.processScan(odometry, scan));
   if (options_.keep_estimates) {
-    result_.estimates.push_back(driver_.lastEstimate());
-    result_.estimates.back().pose = result_.trajectory.back().pose;
+    result_.estimates.push_back(driver_.currentEstimate());
   }
   const PoseCellLocalizer* posecell = localizer_->poseCells();
   if (posecell != nullptr && driver_.updates() != updates_before) {

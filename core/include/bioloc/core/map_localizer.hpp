@@ -84,7 +84,7 @@ class MapLocalizer final : public Localizer {
   PoseCellLocalizer* posecell_ = nullptr;
   MclLocalizer* mcl_ = nullptr;
   bool initialized_ = false;
-  double covariance_temperature_;  // the method's, from StatusParams
+  double covariance_temperature_;  // StatusParams::covariance_temperature
   // The method's smooth likelihood field scores the fit and its curvature, so no grid is
   // built twice.
   SharedLikelihoodGrid field_;

@@ -37,14 +37,17 @@ struct StatusParams {
   /// @brief The fit is the share of those endpoints within this distance (m) of the map's
   /// obstacles; below the likelihood field's max distance.
   double inlier_distance = 0.1;
-  /// @brief The pose cells' covariance scale: the reported covariance is this times the
-  /// scan fit's mean squared residual times its inverse curvature (poseCovariance, docs/
-  /// CONFIDENCE.md), plus the hypotheses' spread. Fitted on sim-maze-tracking and
-  /// fr079-tracking so that the NEES is near 3.
-  double posecell_covariance_temperature = 0.085;
-  /// @brief The same for MCL, whose particle mean lies farther from the fit's optimum
-  /// than the pose cells' refined pose (fitted on the same two cases).
-  double mcl_covariance_temperature = 0.22;
+  /// @brief The covariance's scale, the same for both methods: the reported covariance
+  /// is this times the scan fit's mean squared residual times its inverse curvature, plus
+  /// the hypotheses' spread (poseCovariance, docs/CONFIDENCE.md). Fitted on
+  /// sim-maze-tracking and fr079-tracking.
+  double covariance_temperature = 0.1;
+  /// @brief How fast the covariance of a pose moved by odometry alone (a scan the update
+  /// gate skips) grows: the standard deviation (m) added to each position axis per metre
+  /// of motion (a radian turned counts as a metre). Fitted with covariance_temperature.
+  double odometry_xy_noise = 0.05;
+  /// @brief The same for the heading (rad per metre of motion).
+  double odometry_yaw_noise = 0.2;
 };
 
 /// @brief Checks every status parameter against its range (docs/PARAMETERS.md).
