@@ -77,6 +77,28 @@ TEST(LocalizationDriver, RotationAlonePassesTheAngleGate) {
   EXPECT_NEAR(loc.motions[1].theta, -0.25, 1e-12);
 }
 
+TEST(LocalizationDriver, AGatedScansCovarianceGrowsWithTheOdometry) {
+  DeadReckoning loc;  // its estimates carry the identity covariance
+  LocalizationDriver driver(loc, UpdateGate{0.25, 0.2}, OdometryNoise{0.05, 0.2});
+  driver.processScan({0.0, 0.0, 0.0}, scanAt(0.0));
+  EXPECT_EQ(driver.currentEstimate().covariance, Eigen::Matrix3d::Identity());
+  const StampedPose gated = driver.processScan({0.1, 0.0, 0.0}, scanAt(0.1));
+  ASSERT_FALSE(driver.lastScanUpdated());
+  const PoseEstimate& current = driver.currentEstimate();
+  EXPECT_EQ(current.pose.x, gated.pose.x);
+  EXPECT_EQ(current.pose.y, gated.pose.y);
+  const Eigen::Matrix3d expected = propagateByOdometry(
+      Eigen::Matrix3d::Identity(), driver.lastEstimate().pose, {0.1, 0.0, 0.0}, {0.05, 0.2});
+  EXPECT_EQ(current.covariance, expected);
+  EXPECT_GT(current.covariance(1, 1), 1.0);  // the heading's swing over 0.1 m, and noise
+  EXPECT_EQ(driver.lastEstimate().covariance, Eigen::Matrix3d::Identity());
+  // An update answers with the localizer's own estimate again.
+  driver.processScan({0.3, 0.0, 0.0}, scanAt(0.2));
+  ASSERT_TRUE(driver.lastScanUpdated());
+  EXPECT_EQ(driver.currentEstimate().covariance, Eigen::Matrix3d::Identity());
+  EXPECT_EQ(driver.currentEstimate().pose.y, driver.lastEstimate().pose.y);
+}
+
 TEST(LocalizationDriver, ZeroGateUpdatesEveryScan) {
   DeadReckoning loc;
   LocalizationDriver driver(loc, UpdateGate{0.0, 0.0});

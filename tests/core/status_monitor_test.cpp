@@ -2,8 +2,10 @@
 // hand-made beliefs (no engine involved).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <initializer_list>
 #include <numbers>
+#include <string>
 
 #include "bioloc/core/parameter_range.hpp"
 #include "bioloc/core/status_monitor.hpp"
@@ -228,6 +230,28 @@ TEST(StatusParams, RangesAreChecked) {
   p = StatusParams{};
   p.fit_drop_ratio = 1.5;
   EXPECT_THROW(validate(p), ParameterError);
+}
+
+TEST(StatusParams, CovarianceParametersAreChecked) {
+  const auto refused = [](void (*set)(StatusParams&), const std::string& key) {
+    StatusParams p;
+    set(p);
+    try {
+      validate(p);
+      ADD_FAILURE() << key << ": accepted";
+    } catch (const ParameterError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+    }
+  };
+  refused([](StatusParams& p) { p.covariance_temperature = 0.0; }, "status.covariance_temperature");
+  refused([](StatusParams& p) { p.covariance_temperature = std::nan(""); },
+          "status.covariance_temperature");
+  refused([](StatusParams& p) { p.odometry_xy_noise = -0.1; }, "status.odometry_xy_noise");
+  refused([](StatusParams& p) { p.odometry_yaw_noise = 11.0; }, "status.odometry_yaw_noise");
+  StatusParams zero_noise;
+  zero_noise.odometry_xy_noise = 0.0;
+  zero_noise.odometry_yaw_noise = 0.0;
+  EXPECT_NO_THROW(validate(zero_noise));
 }
 
 }  // namespace
