@@ -4,10 +4,13 @@
 #include <cstdlib>
 #include <new>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include "bioloc/core/map_localizer.hpp"
 #include "bioloc/core/posecell/pose_cell_localizer.hpp"
 #include "core/posecell/synthetic_world.hpp"
 
@@ -69,6 +72,49 @@ TEST(HotPath, WarmedUpTrackingUpdatesDoNotAllocate) {
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_EQ(loc.reinitializations(), 0u);
 }
+
+// Through MapLocalizer, which adds the status, the fit and the covariance (poseCovariance)
+// to each engine's update: still nothing allocated once warm, for either method.
+class MapLocalizerAllocation : public testing::TestWithParam<LocalizationMethod> {};
+
+TEST_P(MapLocalizerAllocation, WarmedUpTrackingUpdatesDoNotAllocate) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+  const posecell::synthetic::SyntheticWorld world = posecell::synthetic::makeLRoom(0.1);
+  OccupancyGrid map(world.occupied.geometry);
+  for (int iy = 0; iy < map.geometry().height; ++iy) {
+    for (int ix = 0; ix < map.geometry().width; ++ix) {
+      if (world.occupied.at(ix, iy) != 0) map.set(ix, iy, Occupancy::Occupied);
+      if (world.free.at(ix, iy) != 0) map.set(ix, iy, Occupancy::Free);
+    }
+  }
+  MapLocalizer loc(GetParam(), localizationPreset("default"), map);
+  std::mt19937 rng(9);
+  Pose2D truth{1.5, 1.0, 0.2};
+  loc.initializeGaussian(truth, 0.1, 0.05);
+  std::vector<LaserScan> scans;
+  std::vector<Pose2D> motions;
+  for (int i = 0; i < 8; ++i) {
+    const Pose2D m{i < 4 ? 0.1 : -0.1, 0.0, i < 4 ? 0.02 : -0.02};
+    truth = compose(truth, m);
+    motions.push_back(m);
+    scans.push_back(posecell::synthetic::simulateScan(world, truth, 180, 0.01, rng));
+  }
+  for (int round = 0; round < 3; ++round) {
+    for (std::size_t i = 0; i < scans.size(); ++i) (void)loc.update(motions[i], scans[i]);
+  }
+  g_allocations = 0;
+  g_counting = true;
+  for (std::size_t i = 0; i < scans.size(); ++i) (void)loc.update(motions[i], scans[i]);
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(loc.estimate().status, LocalizationStatus::Tracking);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothMethods, MapLocalizerAllocation,
+                         testing::Values(LocalizationMethod::PoseCell, LocalizationMethod::Mcl),
+                         [](const testing::TestParamInfo<LocalizationMethod>& param_info) {
+                           return std::string(methodName(param_info.param));
+                         });
 
 }  // namespace
 }  // namespace bioloc
