@@ -52,6 +52,7 @@ MapLocalizer::MapLocalizer(LocalizationMethod method, const LocalizationConfig& 
                            const OccupancyGrid& map)
     : method_(method),
       covariance_temperature_(config.status.covariance_temperature),
+      odometry_noise_{config.status.odometry_xy_noise, config.status.odometry_yaw_noise},
       monitor_(config.status) {
   validate(config.status);
   SharedLikelihoodGrid field;

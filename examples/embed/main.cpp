@@ -34,7 +34,7 @@ int run(int argc, char** argv) {
       bioloc::LocalizationMethod::PoseCell, bioloc::localizationPreset("default"), map);
   localizer->initializeGlobal();  // no prior: the robot could be anywhere
   // The driver turns odometry poses into motions and skips scans inside the method's gate.
-  bioloc::LocalizationDriver driver(*localizer, localizer->gate());
+  bioloc::LocalizationDriver driver(*localizer, localizer->gate(), localizer->odometryNoise());
   const bioloc::Trajectory truth = argc > 3 ? bioloc::readTum(argv[3]) : bioloc::Trajectory{};
 
   bioloc::carmen::LogReader log(argv[2]);

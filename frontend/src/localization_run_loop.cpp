@@ -49,8 +49,7 @@ LocalizationRunLoop::LocalizationRunLoop(const OccupancyGrid& map,
     : options_(options),
       start_(start),
       localizer_(startLocalizer(map, options)),
-      driver_(*localizer_, localizer_->gate(),
-              {options.config.status.odometry_xy_noise, options.config.status.odometry_yaw_noise}),
+      driver_(*localizer_, localizer_->gate(), localizer_->odometryNoise()),
       next_report_(options.progress_interval) {
   result_.setup_seconds = secondsSince(start_);
 }

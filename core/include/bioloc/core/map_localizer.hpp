@@ -11,6 +11,7 @@
 #include "bioloc/core/localizer.hpp"
 #include "bioloc/core/localizer_config.hpp"
 #include "bioloc/core/occupancy_grid.hpp"
+#include "bioloc/core/odometry_covariance.hpp"
 #include "bioloc/core/pose2d.hpp"
 #include "bioloc/core/scan_fit.hpp"
 #include "bioloc/core/status_monitor.hpp"
@@ -63,6 +64,9 @@ class MapLocalizer final : public Localizer {
   [[nodiscard]] LocalizationMethod method() const { return method_; }
   /// @brief When a scan is worth an update, per the method's parameters.
   [[nodiscard]] const UpdateGate& gate() const { return gate_; }
+  /// @brief How the covariance of a scan the gate skips grows with the odometry
+  /// (StatusParams::odometry_xy_noise, odometry_yaw_noise), for LocalizationDriver.
+  [[nodiscard]] const OdometryNoise& odometryNoise() const { return odometry_noise_; }
   /// @brief Whether any initialize call or update has happened.
   [[nodiscard]] bool initialized() const { return initialized_; }
   /// @brief The pose-cell engine (view cells attach here, diagnostics read it), or null
@@ -85,6 +89,7 @@ class MapLocalizer final : public Localizer {
   MclLocalizer* mcl_ = nullptr;
   bool initialized_ = false;
   double covariance_temperature_;  // StatusParams::covariance_temperature
+  OdometryNoise odometry_noise_;
   // The method's smooth likelihood field scores the fit and its curvature, so no grid is
   // built twice.
   SharedLikelihoodGrid field_;
