@@ -15,7 +15,9 @@ namespace bioloc {
 /// @brief A localizer's belief summarised as one pose.
 struct PoseEstimate {
   Pose2D pose;
-  /// Covariance of (x, y, theta), m² and rad².
+  /// Covariance of (x, y, theta), m² and rad². From an engine: its packet's or cluster's
+  /// spread; from MapLocalizer: the scan fit's at `pose` plus the hypotheses' spread, the
+  /// same rule for both methods (poseCovariance, docs/CONFIDENCE.md).
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
   /// Share of the belief (activity or particle weight) that supports this pose, in [0, 1].
   double confidence = 0.0;

@@ -26,7 +26,9 @@ inline constexpr double kFitInformationFloor = 1e-6;
 ///   or cluster at the pose, the distance between the places for a belief split between
 ///   them. Empty or weightless hypotheses add nothing.
 ///
-/// `temperature` (> 0) is the method's calibrated scale (StatusParams). Allocates nothing.
+/// `temperature` (> 0) is StatusParams::covariance_temperature, the same for both methods.
+/// A scan fitting with r² = 0 (every endpoint exactly on a wall cell's centre, which no
+/// measured scan does) would leave only S. Allocates nothing.
 [[nodiscard]] Eigen::Matrix3d poseCovariance(const FitCurvature& fit, double temperature,
                                              const Pose2D& pose, const HypothesisList& hypotheses);
 

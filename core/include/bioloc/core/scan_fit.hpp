@@ -32,7 +32,7 @@ class ScanFit {
   [[nodiscard]] double operator()(const Pose2D& pose, const LaserScan& scan);
 
   /// @brief The selected endpoints of the last call's scan, robot frame (m): the same
-  /// ones then measure the fit's curvature (fitInformation).
+  /// ones then measure the fit's curvature (fitCurvature).
   [[nodiscard]] std::span<const double> endpointsX() const { return end_x_; }
   /// @brief See endpointsX().
   [[nodiscard]] std::span<const double> endpointsY() const { return end_y_; }
