@@ -11,6 +11,7 @@
 #include "bioloc/core/localizer.hpp"
 #include "bioloc/core/localizer_config.hpp"
 #include "bioloc/core/occupancy_grid.hpp"
+#include "bioloc/core/odometry_covariance.hpp"
 #include "bioloc/core/pose2d.hpp"
 #include "bioloc/core/scan_fit.hpp"
 #include "bioloc/core/status_monitor.hpp"
@@ -37,7 +38,8 @@ enum class LocalizationMethod { PoseCell, Mcl };
 /// - update() before any initialization starts globally;
 /// - each update() returns the estimate (pose, 3×3 covariance, the belief's share), with
 ///   its status, its distinct hypotheses and the scan's fit, by one StatusMonitor whose
-///   rules (docs/CONFIDENCE.md) do not depend on the method;
+///   rules (docs/CONFIDENCE.md) do not depend on the method; the covariance is the scan
+///   fit's at the pose plus the hypotheses' spread (poseCovariance), by one rule too;
 /// - gate() is the method's UpdateGate, for callers that skip scans while the robot
 ///   stands still (LocalizationDriver applies it to odometry poses).
 /// No file I/O happens in any call. One thread drives one localizer.
@@ -62,6 +64,9 @@ class MapLocalizer final : public Localizer {
   [[nodiscard]] LocalizationMethod method() const { return method_; }
   /// @brief When a scan is worth an update, per the method's parameters.
   [[nodiscard]] const UpdateGate& gate() const { return gate_; }
+  /// @brief How the covariance of a scan the gate skips grows with the odometry
+  /// (StatusParams::odometry_xy_noise, odometry_yaw_noise), for LocalizationDriver.
+  [[nodiscard]] const OdometryNoise& odometryNoise() const { return odometry_noise_; }
   /// @brief Whether any initialize call or update has happened.
   [[nodiscard]] bool initialized() const { return initialized_; }
   /// @brief The pose-cell engine (view cells attach here, diagnostics read it), or null
@@ -83,7 +88,11 @@ class MapLocalizer final : public Localizer {
   PoseCellLocalizer* posecell_ = nullptr;
   MclLocalizer* mcl_ = nullptr;
   bool initialized_ = false;
-  // The method's smooth likelihood field scores the fit, so no grid is built twice.
+  double covariance_temperature_;  // StatusParams::covariance_temperature
+  OdometryNoise odometry_noise_;
+  // The method's smooth likelihood field scores the fit and its curvature, so no grid is
+  // built twice.
+  SharedLikelihoodGrid field_;
   std::unique_ptr<ScanFit> fit_;
   StatusMonitor monitor_;
   std::size_t reinitializations_seen_ = 0;
