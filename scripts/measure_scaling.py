@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Measure how localization cost grows with the free area of the map (issue 17).
+"""Measure how localization cost grows with the free area of the map (docs/PERFORMANCE.md).
 
 Usage: measure_scaling.py OUT_DIR [--bioloc PATH] [--areas 100,1000,10000,100000]
                           [--particles 1000,4000,16000,64000,256000,1024000,4096000]
