@@ -21,9 +21,12 @@
 #include "bioloc/frontend/sim/world_builders.hpp"
 #include "bioloc/frontend/sim/world_raster.hpp"
 #include "sim/sim_test_support.hpp"
+#include "sim/world_comparison.hpp"
 
 namespace bioloc::sim {
 namespace {
+
+using test::sameWalls;
 
 namespace fs = std::filesystem;
 
@@ -35,19 +38,6 @@ double freeArea(const OccupancyGrid& map) {
   }
   const double res = map.geometry().resolution;
   return static_cast<double>(free) * res * res;
-}
-
-bool sameWalls(const World& a, const World& b) {
-  if (a.walls().size() != b.walls().size()) return false;
-  for (std::size_t i = 0; i < a.walls().size(); ++i) {
-    const auto& pa = a.walls()[i];
-    const auto& pb = b.walls()[i];
-    if (pa.size() != pb.size()) return false;
-    for (std::size_t k = 0; k < pa.size(); ++k) {
-      if (pa[k].x != pb[k].x || pa[k].y != pb[k].y) return false;
-    }
-  }
-  return true;
 }
 
 class CampusArea : public ::testing::TestWithParam<std::pair<double, std::uint64_t>> {};

@@ -8,22 +8,12 @@
 #include <string>
 
 #include "bioloc/core/error.hpp"
+#include "sim/world_comparison.hpp"
 
 namespace bioloc::sim {
 namespace {
 
-bool sameWalls(const World& a, const World& b) {
-  if (a.walls().size() != b.walls().size()) return false;
-  for (std::size_t i = 0; i < a.walls().size(); ++i) {
-    const auto& pa = a.walls()[i];
-    const auto& pb = b.walls()[i];
-    if (pa.size() != pb.size()) return false;
-    for (std::size_t k = 0; k < pa.size(); ++k) {
-      if (pa[k].x != pb[k].x || pa[k].y != pb[k].y) return false;
-    }
-  }
-  return true;
-}
+using test::sameWalls;
 
 TEST(MazeWorld, IsAboutFifteenByTwelveMetres) {
   const World maze = makeMazeWorld(1);

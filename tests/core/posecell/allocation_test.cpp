@@ -36,26 +36,40 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 namespace bioloc {
 namespace {
 
+constexpr Pose2D kDriveStart{1.5, 1.0, 0.2};
+
+/// Eight steps back and forth along the same stretch of the L room, so that repeating them
+/// repeats the regime: after a few rounds every buffer has its steady size.
+struct Drive {
+  std::vector<LaserScan> scans;
+  std::vector<Pose2D> motions;
+};
+
+Drive backAndForth(const posecell::synthetic::SyntheticWorld& world) {
+  std::mt19937 rng(9);
+  Pose2D truth = kDriveStart;
+  Drive d;
+  for (int i = 0; i < 8; ++i) {
+    const Pose2D m{i < 4 ? 0.1 : -0.1, 0.0, i < 4 ? 0.02 : -0.02};
+    truth = compose(truth, m);
+    d.motions.push_back(m);
+    d.scans.push_back(posecell::synthetic::simulateScan(world, truth, 180, 0.01, rng));
+  }
+  return d;
+}
+
 TEST(HotPath, WarmedUpTrackingUpdatesDoNotAllocate) {
   // One thread: which TBB workers pick up tasks (and so warm their scratch) is otherwise
   // up to the scheduler.
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
   const posecell::synthetic::SyntheticWorld world = posecell::synthetic::makeLRoom(0.1);
   PoseCellLocalizer loc(world.field, world.field, world.free, PoseCellParams{});
-  std::mt19937 rng(9);
-  Pose2D truth{1.5, 1.0, 0.2};
-  loc.initializeGaussian(truth, 0.1, 0.05);
-  // Back and forth along the same stretch, so the regime repeats.
-  std::vector<LaserScan> scans;
-  std::vector<Pose2D> motions;
-  for (int i = 0; i < 8; ++i) {
-    const Pose2D m{i < 4 ? 0.1 : -0.1, 0.0, i < 4 ? 0.02 : -0.02};
-    truth = compose(truth, m);
-    motions.push_back(m);
-    scans.push_back(posecell::synthetic::simulateScan(world, truth, 180, 0.01, rng));
-  }
+  loc.initializeGaussian(kDriveStart, 0.1, 0.05);
+  const Drive drive = backAndForth(world);
   for (int round = 0; round < 3; ++round) {
-    for (std::size_t i = 0; i < scans.size(); ++i) loc.update(motions[i], scans[i]);
+    for (std::size_t i = 0; i < drive.scans.size(); ++i) {
+      loc.update(drive.motions[i], drive.scans[i]);
+    }
   }
   // The counter itself works.
   g_allocations = 0;
@@ -67,7 +81,7 @@ TEST(HotPath, WarmedUpTrackingUpdatesDoNotAllocate) {
 
   g_allocations = 0;
   g_counting = true;
-  for (std::size_t i = 0; i < scans.size(); ++i) loc.update(motions[i], scans[i]);
+  for (std::size_t i = 0; i < drive.scans.size(); ++i) loc.update(drive.motions[i], drive.scans[i]);
   g_counting = false;
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_EQ(loc.reinitializations(), 0u);
@@ -88,23 +102,18 @@ TEST_P(MapLocalizerAllocation, WarmedUpTrackingUpdatesDoNotAllocate) {
     }
   }
   MapLocalizer loc(GetParam(), localizationPreset("default"), map);
-  std::mt19937 rng(9);
-  Pose2D truth{1.5, 1.0, 0.2};
-  loc.initializeGaussian(truth, 0.1, 0.05);
-  std::vector<LaserScan> scans;
-  std::vector<Pose2D> motions;
-  for (int i = 0; i < 8; ++i) {
-    const Pose2D m{i < 4 ? 0.1 : -0.1, 0.0, i < 4 ? 0.02 : -0.02};
-    truth = compose(truth, m);
-    motions.push_back(m);
-    scans.push_back(posecell::synthetic::simulateScan(world, truth, 180, 0.01, rng));
-  }
+  loc.initializeGaussian(kDriveStart, 0.1, 0.05);
+  const Drive drive = backAndForth(world);
   for (int round = 0; round < 3; ++round) {
-    for (std::size_t i = 0; i < scans.size(); ++i) (void)loc.update(motions[i], scans[i]);
+    for (std::size_t i = 0; i < drive.scans.size(); ++i) {
+      (void)loc.update(drive.motions[i], drive.scans[i]);
+    }
   }
   g_allocations = 0;
   g_counting = true;
-  for (std::size_t i = 0; i < scans.size(); ++i) (void)loc.update(motions[i], scans[i]);
+  for (std::size_t i = 0; i < drive.scans.size(); ++i) {
+    (void)loc.update(drive.motions[i], drive.scans[i]);
+  }
   g_counting = false;
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_EQ(loc.estimate().status, LocalizationStatus::Tracking);
