@@ -29,6 +29,17 @@ source scripts/job_pool.sh
 asan_suites=(test_maps test_robustness test_frontend test_posecell test_mcl test_landmarks
   test_io test_viewcells test_core)
 
+# How many tests each suite ran, from its log's gtest summary.
+test_counts() {
+  local logs=$1 suite
+  shift
+  for suite in "$@"; do
+    [ -f "$logs/$suite.log" ] || continue
+    echo "   $suite: $(grep -Eo '[0-9]+ tests? from [0-9]+ test suites? ran' "$logs/$suite.log" |
+      tail -n 1)"
+  done
+}
+
 run_asan() {
   echo "== ASan + UBSan: ${asan_suites[*]}"
   # Leaks count as errors; the first report aborts the test binary (a failed test).
@@ -45,6 +56,7 @@ run_asan() {
     pool_add "$suite" "build-asan/logs/$suite.log" "$binary" --gtest_brief=1
   done
   pool_wait
+  test_counts build-asan/logs "${asan_suites[@]}"
 }
 
 # The TBB code paths: both localizers, the driver and the fault-injection suite. The
@@ -78,6 +90,7 @@ run_tsan() {
       --gtest_filter="-LargeMap.*:AtomicOutput.KilledWriterLeavesNoTruncatedTrajectory"
   done
   pool_wait
+  test_counts build-tsan/logs "${tsan_suites[@]}"
 }
 
 start=$SECONDS
