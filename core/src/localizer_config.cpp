@@ -10,6 +10,7 @@ namespace {
 // The pose-cell keys that live outside PoseCellParams: the likelihood field and the gate.
 constexpr ParameterRange kFieldSigma{0.0, 10.0, true};
 constexpr ParameterRange kFieldMaxDistance{0.0, 100.0, true};
+constexpr ParameterRange kObservationFieldSigma{0.0, 10.0};
 constexpr ParameterRange kUpdateMinD{0.0, 100.0};
 constexpr ParameterRange kUpdateMinA{0.0, 2.0 * std::numbers::pi};
 
@@ -31,6 +32,8 @@ void validate(const PoseCellSetup& setup) {
   validate(setup.network);
   requireInRange("posecell.field_sigma", setup.field.sigma, kFieldSigma, "m");
   requireInRange("posecell.field_max_distance", setup.field.max_distance, kFieldMaxDistance, "m");
+  requireInRange("posecell.observation_field_sigma", setup.observation_field_sigma,
+                 kObservationFieldSigma, "m");
   requireInRange("posecell.update_min_d", setup.gate.min_distance, kUpdateMinD, "m");
   requireInRange("posecell.update_min_a", setup.gate.min_angle, kUpdateMinA, "rad");
   validate(setup.viewcells);

@@ -24,11 +24,16 @@ std::unique_ptr<PoseCellLocalizer> makePoseCells(const PoseCellSetup& p, const O
                                                  SharedLikelihoodGrid& field) {
   validate(p);
   // The refinement always reads the smooth field; the observation reads it too unless
-  // the paper's occupancy 2x2-max grid is asked for. One grid, shared, in the default.
+  // the paper's occupancy 2x2-max grid or a field of its own is asked for. One grid,
+  // shared, in the default.
   field = shareGrid(buildLikelihoodField(map, p.field));
-  SharedLikelihoodGrid observation = p.observation == PoseCellObservation::OccupancyMax
-                                         ? shareGrid(buildOccupancyMaxGrid(map))
-                                         : field;
+  SharedLikelihoodGrid observation = field;
+  if (p.observation == PoseCellObservation::OccupancyMax) {
+    observation = shareGrid(buildOccupancyMaxGrid(map));
+  } else if (p.observation_field_sigma > 0.0) {
+    observation =
+        shareGrid(buildLikelihoodField(map, {p.observation_field_sigma, p.field.max_distance}));
+  }
   return std::make_unique<PoseCellLocalizer>(std::move(observation), field, map.freeMask(),
                                              p.network);
 }

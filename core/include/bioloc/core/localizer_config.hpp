@@ -23,6 +23,13 @@ struct PoseCellSetup {
   /// The likelihood field used by the observation update (when LikelihoodField) and by the
   /// sub-cell refinement.
   LikelihoodFieldParams field{0.1, 1.0};
+  /// m: with a likelihood-field observation, the σ of a field of its own for the
+  /// observation update (field.max_distance as its reach), while the refinement keeps
+  /// `field`; 0 (default) reads `field` for both. A field as narrow as a cell can make
+  /// the network drop a true pose that lies between cell centres where a scan reaches far
+  /// (an outdoor campus); a wider one for the observation alone keeps the refinement's
+  /// accuracy (docs/POSECELL.md).
+  double observation_field_sigma = 0.0;
   PoseCellObservation observation = PoseCellObservation::LikelihoodField;
   /// Update gating; zero means every scan updates the network.
   UpdateGate gate{0.0, 0.0};
