@@ -33,12 +33,14 @@ EXIT_NO_MATPLOTLIB = 3
 EXIT_NO_MODULE = 4
 
 
-def save_figure(bioloc, fig, path):
+def save_figure(bioloc, fig, path, dpi=90, tight=True):
     """Writes the figure through bioloc's output module, whole or not at all and never over
-    a device, a FIFO or a directory, in the format its extension names (PNG without one)."""
+    a device, a FIFO or a directory, in the format its extension names (PNG without one).
+    tight: crop to the drawn area (bbox_inches="tight")."""
     buffer = io.BytesIO()
     extension = os.path.splitext(str(path))[1][1:].lower()
-    fig.savefig(buffer, format=extension or "png", dpi=90, bbox_inches="tight")
+    fig.savefig(buffer, format=extension or "png", dpi=dpi,
+                bbox_inches="tight" if tight else None)
     bioloc.write_file(path, buffer.getvalue())
 
 

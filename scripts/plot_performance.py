@@ -20,6 +20,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_case import load_bioloc, save_figure  # noqa: E402  (bioloc's output module)
+
+BIOLOC = load_bioloc()
+
 UNIT_MS = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
 
 
@@ -52,7 +57,7 @@ def parts(name):
 def save(fig, out_dir, name):
     path = os.path.join(out_dir, name)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(BIOLOC, fig, path, dpi=110, tight=False)
     plt.close(fig)
     print("wrote", path)
 

@@ -10,6 +10,7 @@ when killed (its wall time and RSS), a skipped one not at all. Needs matplotlib 
 python3-matplotlib).
 """
 import csv
+import os
 import sys
 from collections import defaultdict
 
@@ -17,6 +18,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_case import load_bioloc, save_figure  # noqa: E402  (bioloc's output module)
 
 PANELS = [("wall_s", "wall time of the run [s]"), ("setup_s", "setup [s]"),
           ("ms_per_update", "per update [ms]"), ("peak_rss_mb", "peak RSS [MB]")]
@@ -69,7 +73,7 @@ def main(argv):
     axes.flat[0].legend(fontsize=8)
     fig.suptitle("Localization cost against free area (campus, open marker: killed at a limit)")
     fig.tight_layout()
-    fig.savefig(argv[1], dpi=110)
+    save_figure(load_bioloc(), fig, argv[1], dpi=110, tight=False)
     print("wrote", argv[1])
     return 0
 
