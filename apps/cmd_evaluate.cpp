@@ -65,13 +65,9 @@ EvaluateInputs readInputs(const EvaluateOptions& o) {
     in.kidnaps = std::move(meta.kidnaps);
   }
   if (o.status.empty()) return in;
-  StatusEvaluationInput status;
-  status.statuses = readStatusCsv(o.status);
-  if (!o.hypotheses.empty()) status.hypotheses = readHypothesesCsv(o.hypotheses);
-  status.kidnaps = in.kidnaps;
-  status.cue_visible = std::move(cue);
-  in.status = std::move(status);
-  checkStatusPairing(in.estimate, o.estimate, in.status->statuses, o.status);
+  in.status = readStatusInput(in.estimate, o.estimate, o.status, o.hypotheses);
+  in.status->kidnaps = in.kidnaps;
+  in.status->cue_visible = std::move(cue);
   return in;
 }
 

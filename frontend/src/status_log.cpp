@@ -265,4 +265,14 @@ void checkStatusPairing(const Trajectory& estimate, const std::string& estimate_
                                     " poses: the status file must have one row per pose");
 }
 
+StatusEvaluationInput readStatusInput(const Trajectory& estimate, const std::string& estimate_name,
+                                      const std::string& status_path,
+                                      const std::string& hypotheses_path) {
+  StatusEvaluationInput in;
+  in.statuses = readStatusCsv(status_path);
+  checkStatusPairing(estimate, estimate_name, in.statuses, status_path);
+  if (!hypotheses_path.empty()) in.hypotheses = readHypothesesCsv(hypotheses_path);
+  return in;
+}
+
 }  // namespace bioloc

@@ -64,15 +64,12 @@ StatusEvaluationInput statusInput(const py::object& status, const py::object& hy
                                   const py::object& estimate_object, const Trajectory& estimate,
                                   const MetaInput& meta) {
   if (!isPath(status)) throw ConfigError("status must be the path of a status file");
-  StatusEvaluationInput in;
-  const std::string status_path = pathOf(status);
-  in.statuses = readStatusCsv(status_path);
-  checkStatusPairing(estimate, isPath(estimate_object) ? pathOf(estimate_object) : "the estimate",
-                     in.statuses, status_path);
-  if (!hypotheses.is_none()) {
-    if (!isPath(hypotheses)) throw ConfigError("hypotheses must be the path of a hypotheses file");
-    in.hypotheses = readHypothesesCsv(pathOf(hypotheses));
+  if (!hypotheses.is_none() && !isPath(hypotheses)) {
+    throw ConfigError("hypotheses must be the path of a hypotheses file");
   }
+  StatusEvaluationInput in =
+      readStatusInput(estimate, isPath(estimate_object) ? pathOf(estimate_object) : "the estimate",
+                      pathOf(status), hypotheses.is_none() ? std::string() : pathOf(hypotheses));
   in.kidnaps = meta.kidnaps;
   in.cue_visible = meta.cue_visible;
   return in;

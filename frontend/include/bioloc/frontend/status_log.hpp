@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "bioloc/core/status_evaluation.hpp"
 #include "bioloc/core/status_record.hpp"
 #include "bioloc/core/trajectory.hpp"
 
@@ -39,6 +40,15 @@ std::vector<StatusRecord> readStatusCsv(const std::filesystem::path& path);
 /// @throws InputError naming the status file and the first row that does not pair.
 void checkStatusPairing(const Trajectory& estimate, const std::string& estimate_name,
                         const std::vector<StatusRecord>& rows, const std::string& status_path);
+
+/// @brief What `bioloc evaluate --status` reads of one run: its status file, checked to pair
+/// with `estimate` (checkStatusPairing), and its hypotheses file when `hypotheses_path` is
+/// not empty. The kidnaps and the cue intervals, which come from the case, are left for
+/// the caller.
+/// @throws InputError naming the file and line, as the readers and the pairing check do.
+StatusEvaluationInput readStatusInput(const Trajectory& estimate, const std::string& estimate_name,
+                                      const std::string& status_path,
+                                      const std::string& hypotheses_path);
 
 /// @brief Writes a hypotheses file atomically: the header kHypothesesCsvHeader, then per
 /// pose stamp its top hypotheses, rank 1, 2, ... k, most weighted first. Shortest
