@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cstdio>
+#include <stdexcept>
 #include <system_error>
 
 namespace bioloc::detail {
@@ -77,14 +78,13 @@ std::string formatShortest(float value) {
   return {buffer.data(), result.ptr};
 }
 
-void appendFormat(std::string& out, const char* format, double value) {
-  const int needed = std::snprintf(nullptr, 0, format, value);
-  if (needed <= 0) return;
-  const std::size_t old_size = out.size();
-  const auto length = static_cast<std::size_t>(needed);
-  out.resize(old_size + length + 1);  // room for snprintf's terminating NUL
-  std::snprintf(out.data() + old_size, length + 1, format, value);
-  out.resize(old_size + length);
+void appendFixed(std::string& out, double value, int precision) {
+  // 350 characters hold any finite double in fixed notation with up to 17 decimals.
+  std::array<char, 350> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
+                                    std::chars_format::fixed, precision);
+  if (result.ec != std::errc()) throw std::logic_error("appendFixed: value does not fit");
+  out.append(buffer.data(), result.ptr);
 }
 
 std::string quoteField(std::string_view field) {

@@ -37,8 +37,9 @@ std::string formatShortest(double value);
 /// @brief The shortest decimal text that parses back to exactly the same float.
 std::string formatShortest(float value);
 
-/// @brief Appends printf-style formatted text (for fixed-precision output).
-void appendFormat(std::string& out, const char* format, double value);
+/// @brief Appends value with `precision` digits after the point, the text printf's "%.Nf"
+/// gives (both round the exact binary value correctly), at a fraction of printf's cost.
+void appendFixed(std::string& out, double value, int precision);
 
 /// @brief A field quoted for an error message, cut short if long.
 std::string quoteField(std::string_view field);

@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "bioloc/io/output_file.hpp"
 #include "bioloc/core/error.hpp"
+#include "bioloc/io/output_file.hpp"
 #include "line_source.hpp"
 #include "text_fields.hpp"
 
@@ -143,11 +143,16 @@ void writeTum(const std::filesystem::path& path, const Trajectory& trajectory) {
   std::string line;
   for (const StampedPose& p : trajectory) {
     line.clear();
-    detail::appendFormat(line, "%.6f ", p.stamp);
-    detail::appendFormat(line, "%.6f ", p.pose.x);
-    detail::appendFormat(line, "%.6f 0 0 0 ", p.pose.y);
-    detail::appendFormat(line, "%.9f ", std::sin(p.pose.theta / 2.0));
-    detail::appendFormat(line, "%.9f\n", std::cos(p.pose.theta / 2.0));
+    detail::appendFixed(line, p.stamp, 6);
+    line += ' ';
+    detail::appendFixed(line, p.pose.x, 6);
+    line += ' ';
+    detail::appendFixed(line, p.pose.y, 6);
+    line += " 0 0 0 ";
+    detail::appendFixed(line, std::sin(p.pose.theta / 2.0), 9);
+    line += ' ';
+    detail::appendFixed(line, std::cos(p.pose.theta / 2.0), 9);
+    line += '\n';
     file.write(line);
   }
   file.commit();

@@ -201,9 +201,6 @@ def test_the_estimate_is_written_as_the_cli_writes_it(tmp_path, case_dir, meta, 
                     "--threads", "1", "--quiet", "--output", str(tmp_path / "cli.tum")],
                    check=True, capture_output=True)
     assert (tmp_path / "study.tum").read_bytes() == (tmp_path / "cli.tum").read_bytes()
-    from bioloc.study.task import write_tum  # what the study's tasks score
-    write_tum(tmp_path / "task.tum", result["trajectory"])
-    assert (tmp_path / "task.tum").read_bytes() == (tmp_path / "cli.tum").read_bytes()
     assert result["scans"] == len(result["trajectory"]) == 2001
     assert 0 < result["updates"] <= result["scans"]
     assert result["update_s"] <= result["wall_s"]

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <ostream>
 #include <random>
@@ -63,6 +64,35 @@ TEST(TumIo, WritesTheDocumentedLineFormat) {
   EXPECT_NE(text.find("12.500000 1.250000 -2.500000 0 0 0 0.707106781 0.707106781\n"),
             std::string::npos)
       << text;
+}
+
+// The writer formats with std::to_chars; printf's "%.6f"/"%.9f" is the documented format
+// (and what earlier files hold), so both must give the same text for any pose.
+TEST(TumIo, LinesMatchPrintfFixedFormatting) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> wide(-1e6, 1e6);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> yaw(-kPi, kPi);
+  Trajectory trajectory;
+  double stamp = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    stamp += std::abs(unit(rng)) * 1e3;
+    // Halfway cases, tiny values (that print as -0.000000) and large ones.
+    const double x = i % 3 == 0 ? wide(rng) : (i % 3 == 1 ? unit(rng) * 1e-7 : 0.0000005 * i);
+    trajectory.push_back({stamp, {x, -x * 0.5 - 1e-9, yaw(rng)}});
+  }
+  trajectory.push_back({stamp + 1, {-0.0, 0.0, -0.0}});
+  ScratchDir dir;
+  const auto path = dir.file("printf.tum");
+  writeTum(path, trajectory);
+  std::string expected = "# timestamp x y z qx qy qz qw\n";
+  char line[256];
+  for (const StampedPose& p : trajectory) {
+    std::snprintf(line, sizeof line, "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n", p.stamp, p.pose.x,
+                  p.pose.y, std::sin(p.pose.theta / 2.0), std::cos(p.pose.theta / 2.0));
+    expected += line;
+  }
+  EXPECT_EQ(test::readBytes(path), expected);
 }
 
 TEST(TumIo, ReadsAnyUnitQuaternionWithCommentsAndCrLf) {

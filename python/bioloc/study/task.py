@@ -15,7 +15,6 @@ import socket
 import tempfile
 import time
 from collections import OrderedDict
-from math import cos, sin
 from pathlib import Path
 
 from .table import metrics_from_evaluation
@@ -40,20 +39,8 @@ def _map(path: Path, digest: str):
 _verified: set[str] = set()
 
 # The estimate is a scratch file, read back at once and deleted: in memory (tmpfs) when
-# there is one. run_localization(estimate_path=) would write it too, but durably (fsync),
-# which costs more than scoring it.
+# there is one, where the output module's fsync costs nothing.
 _SCRATCH = "/dev/shm" if os.access("/dev/shm", os.W_OK) else None
-
-
-def write_tum(path: Path, trajectory) -> None:
-    """The estimate as `bioloc localize` writes it (frontend writeTum: %.6f positions, the
-    yaw as a quaternion with %.9f), so scoring the file gives the CLI's numbers."""
-    line = "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n"
-    # tolist() first: formatting Python floats is several times faster than numpy scalars.
-    text = "".join(line % (t, x, y, sin(yaw / 2.0), cos(yaw / 2.0))
-                   for t, x, y, yaw in trajectory.tolist())
-    with open(path, "w") as f:
-        f.write("# timestamp x y z qx qy qz qw\n" + text)
 
 
 def _shipped_case(digest: str, files: dict[str, bytes]) -> Path:
@@ -125,8 +112,7 @@ def execute(task: dict, shipped: dict[str, bytes] | None = None) -> dict:
                 method=task["algorithm"],
                 initial_pose=case["initial_pose"], initial_sigma=case["initial_sigma"],
                 landmarks=landmarks, config=task["config"] or None, preset=task["preset"],
-                threads=1, seed=task["seed"], laser=case["laser"])
-            write_tum(estimate, result["trajectory"])
+                threads=1, seed=task["seed"], laser=case["laser"], estimate_path=estimate)
             ev = bioloc.evaluate(estimate, files["groundtruth.tum"], files["meta.json"],
                                  **task["evaluation"])
         row["status"] = "ok"
