@@ -156,7 +156,8 @@ def test_resume_after_the_client_is_killed_and_a_worker_killed_mid_run(study_spe
     SIGKILL after three runs; the rerun (shipping the cases as bytes) loses a worker process
     while it runs a task. The table must come out as if nothing had happened."""
     out = tmp_path / "resumed"
-    proc = study_cli(study_spec, out, "--no-timing", "--workers", "2", "--quiet", wait=False)
+    proc = study_cli(study_spec, out, "--no-timing", "--workers", "2", "--quiet",
+                     "--start-method", "spawn", wait=False)
     journal = out / "runs.jsonl"
     try:
         wait_for(lambda: journal_lines(journal) >= 3, what="three finished runs")
@@ -169,15 +170,20 @@ def test_resume_after_the_client_is_killed_and_a_worker_killed_mid_run(study_spe
     kill_tree(children)
     done = journal_lines(journal)
     assert 3 <= done < 12, "the client was not killed mid-study"
+    # Failed rows (the broken case's) are run again, so only the good ones count as done.
+    done_ok = sum(json.loads(line)["status"] == "ok"
+                  for line in journal.read_text().splitlines())
 
     proc = study_cli(study_spec, out, "--no-timing", "--workers", "2", "--ship-cases",
                      wait=False)
     killed = None
     try:
         wait_for(lambda: journal_lines(journal) > done, what="a resumed run")
-        workers = [p for p in psutil.Process(proc.pid).children()
-                   if "spawn_main" in " ".join(p.cmdline())]
-        assert len(workers) == 2
+        # The default start method forks the single-threaded client: its workers carry
+        # the client's own command line (spawned ones would run spawn_main).
+        client = psutil.Process(proc.pid)
+        workers = [p for p in client.children() if p.cmdline() == client.cmdline()]
+        assert len(workers) == 2, [p.cmdline() for p in client.children()]
 
         def kill_a_busy_worker():
             nonlocal killed
@@ -198,7 +204,7 @@ def test_resume_after_the_client_is_killed_and_a_worker_killed_mid_run(study_spe
             proc.communicate()
     assert killed is not None and not killed.is_running()
     assert proc.returncode == 1, stderr  # the broken case's runs failed
-    assert f"{done} already done" in stderr, stderr[-2000:]
+    assert f"{done_ok} already done" in stderr, stderr[-2000:]
     assert "failed 4" in stderr and "12/12" in stderr  # the progress bar
     listed = [line for line in stderr.splitlines() if line.startswith("  failed: ")]
     assert len(listed) == 4 and all(" broken " in line for line in listed), stderr

@@ -35,6 +35,10 @@ def _parser() -> argparse.ArgumentParser:
                        help="the scheduler file of an existing Dask cluster")
     run.add_argument("--workers", type=int, default=None,
                      help="LocalCluster worker processes (default: one per core)")
+    run.add_argument("--start-method", default="auto",
+                     choices=("auto", "fork", "spawn", "forkserver"),
+                     help="how the LocalCluster starts its workers (default auto: fork when "
+                     "this process has no other thread, else spawn; docs/STUDIES.md)")
     run.add_argument("--ship-cases", action="store_true",
                      help="send each case's files to the workers as bytes instead of "
                      "letting them read the paths (no shared file system)")
@@ -63,7 +67,8 @@ def _run(args) -> int:
     result = run_study(args.spec, args.output, scheduler=args.scheduler,
                        scheduler_file=args.scheduler_file, workers=args.workers,
                        ship_cases=args.ship_cases, timing=args.timing,
-                       progress=not args.quiet, worker_timeout=args.worker_timeout)
+                       progress=not args.quiet, worker_timeout=args.worker_timeout,
+                       start_method=args.start_method)
     print(f"bioloc.study: {result.planned} runs: {result.skipped} already done, "
           f"{result.ran} run now ({result.run_seconds:.1f} s), {len(result.failed)} failed; "
           f"table in {result.output / 'runs.csv'} ({result.seconds:.1f} s in all)",

@@ -108,7 +108,36 @@ def _probe_scheduler(scheduler: str | None, scheduler_file: Path | None) -> None
         raise StudyError(f"{where}: cannot reach the scheduler at {address} ({e})") from None
 
 
-def _client(scheduler: str | None, scheduler_file: Path | None, workers: int | None):
+START_METHODS = ("auto", "fork", "spawn", "forkserver")
+
+
+def _threads_of_this_process() -> int:
+    """The process's native threads (Linux), or 0 where that cannot be read."""
+    try:
+        return len(os.listdir("/proc/self/task"))
+    except OSError:
+        return 0
+
+
+def worker_start_method(requested: str) -> str:
+    """How the LocalCluster starts its worker processes.
+
+    "auto" forks while this process has only its main thread: a forked worker inherits the
+    imported Dask and bioloc instead of importing them again, which halves the cluster's
+    start on a small machine (about 0.7 s against 1.3 s). A process that already runs other
+    threads (a thread pool of the library, say) could hand a held lock to its children, so
+    then "auto" spawns fresh interpreters, Dask's own default.
+    """
+    if requested not in START_METHODS:
+        raise StudyError(f"--start-method must be one of {', '.join(START_METHODS)}, "
+                         f"not {requested!r}")
+    if requested != "auto":
+        return requested
+    return "fork" if _threads_of_this_process() == 1 else "spawn"
+
+
+def _client(scheduler: str | None, scheduler_file: Path | None, workers: int | None,
+            start_method: str = "auto"):
     """A distributed Client, and the LocalCluster it owns (None for an existing cluster)."""
     import dask
     from distributed import Client, LocalCluster
@@ -124,6 +153,9 @@ def _client(scheduler: str | None, scheduler_file: Path | None, workers: int | N
         except (OSError, TimeoutError) as e:
             where = scheduler_file or scheduler
             raise StudyError(f"{where}: cannot reach the scheduler ({e})") from None
+    # Decided here, before the cluster's own threads exist.
+    dask.config.set({"distributed.worker.multiprocessing-method":
+                     worker_start_method(start_method)})
     cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
                            processes=True, dashboard_address=None,
                            silence_logs=logging.ERROR)
@@ -145,7 +177,8 @@ def _merge(plan: Plan, journal_rows: list[dict]) -> tuple[list[dict], list[dict]
 def run_study(spec_path: Path | str, output: Path | str, *, scheduler: str | None = None,
               scheduler_file: Path | str | None = None, workers: int | None = None,
               ship_cases: bool = False, timing: bool = True, progress: bool = True,
-              worker_timeout: float = 120.0, log=sys.stderr) -> StudyResult:
+              worker_timeout: float = 120.0, start_method: str = "auto",
+              log=sys.stderr) -> StudyResult:
     """Run the study of the spec at `spec_path` into the directory `output`.
 
     Raises SpecError or StudyError (one line) before any run for a bad spec, output or
@@ -161,6 +194,7 @@ def run_study(spec_path: Path | str, output: Path | str, *, scheduler: str | Non
         raise StudyError(f"{scheduler_file}: no such scheduler file")
     if workers is not None and workers < 1:
         raise StudyError(f"--workers must be at least 1, not {workers}")
+    worker_start_method(start_method)  # a bad value is an error before any work
     spec = load_spec(spec_path)
     _check_output(output, spec.path)
     if scheduler or scheduler_file:
@@ -182,8 +216,8 @@ def run_study(spec_path: Path | str, output: Path | str, *, scheduler: str | Non
         try:
             run_seconds = _execute(plan, pending, spec.evaluation, output, scheduler,
                      None if scheduler_file is None else Path(scheduler_file), workers,
-                     ship_cases, timing, progress, worker_timeout, len(plan.runs), skipped,
-                     log)
+                     ship_cases, timing, progress, worker_timeout, start_method,
+                     len(plan.runs), skipped, log)
         except KeyboardInterrupt:
             # The table of what is finished, so the interrupted study can be read as is.
             _write(plan, output, timing, log)
@@ -208,7 +242,7 @@ def _write(plan: Plan, output: Path, timing: bool, log) -> tuple[list[dict], lis
 
 def _execute(plan: Plan, pending: list[PlannedRun], evaluation: dict, output: Path,
              scheduler, scheduler_file, workers, ship_cases, timing, progress,
-             worker_timeout, total, skipped, log) -> float:
+             worker_timeout, start_method, total, skipped, log) -> float:
     """Run `pending`, journaling each row as it comes; returns the seconds from the first
     submission to the last row."""
     from concurrent.futures import CancelledError
@@ -218,7 +252,7 @@ def _execute(plan: Plan, pending: list[PlannedRun], evaluation: dict, output: Pa
 
     from .task import execute
 
-    client, cluster = _client(scheduler, scheduler_file, workers)
+    client, cluster = _client(scheduler, scheduler_file, workers, start_method)
     failed = 0
     bar = tqdm(total=total, initial=skipped, unit="run", desc="runs", file=log,
                disable=not progress, dynamic_ncols=True, smoothing=0.1)
