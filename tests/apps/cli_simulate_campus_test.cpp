@@ -2,6 +2,7 @@
 // and exit 2, and nothing is written; a good one writes the case.
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,12 @@ struct BadOption {
   std::vector<std::string> args;
   const char* named;  // what the error line names
 };
+
+// gtest prints a parameter it cannot print as its bytes; show the options instead.
+void PrintTo(const BadOption& option, std::ostream* out) {
+  for (const std::string& arg : option.args) *out << arg << ' ';
+  *out << "-> names " << option.named;
+}
 
 class SimulateBadOption : public ::testing::TestWithParam<BadOption> {};
 
