@@ -38,6 +38,7 @@ void forEachPoseCellField(PoseCellSetup& s, Visit&& visit) {
   visit("inhibition_coefficient", p.inhibition_coefficient);
   visit("global_inhibition", p.global_inhibition);
   visit("global_inhibition_relative", p.global_inhibition_relative);
+  visit("global_inhibition_reach", p.global_inhibition_reach);
   visit("prune_fraction", p.prune_fraction);
   visit("max_active_cells", p.max_active_cells);
   visit("global_start_floor", p.global_start_floor);
@@ -90,6 +91,8 @@ void forEachViewCellField(ViewCellParams& p, Visit&& visit) {
   visit("inject_below_confidence", p.inject_below_confidence);
   visit("inject_below_fit", p.inject_below_fit);
   visit("max_injections", p.max_injections);
+  visit("known_hypothesis_distance", p.known_hypothesis_distance);
+  visit("known_hypothesis_angle", p.known_hypothesis_angle);
 }
 
 template <typename Visit>

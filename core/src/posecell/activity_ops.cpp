@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <span>
 
 #include "bioloc/core/posecell/detail/parallel_bricks.hpp"
 
@@ -34,7 +36,79 @@ void mapCells(BrickField& field, PassWorkspace& workspace, Op op) {
   field.compact(workspace.keep);
 }
 
+// The largest cell of brick i (over its box; the rest is 0).
+float brickMaximum(const BrickField& field, std::size_t i) {
+  const float* cells = field.data(i);
+  const BrickBox& box = field.box(i);
+  float m = 0.0f;
+  for (int lt = box.lo[2]; lt <= box.hi[2]; ++lt) {
+    for (int ly = box.lo[1]; ly <= box.hi[1]; ++ly) {
+      const float* row = cells + brickLocal(0, ly, lt);
+      for (int lx = 0; lx < kBrickEdge; ++lx) m = std::max(m, row[lx]);
+    }
+  }
+  return m;
+}
+
+// The largest brick maximum within `reach` bricks of brick i (x, y bounded, theta wraps;
+// a reach spanning every theta brick visits each once).
+float regionalMaximum(const BrickField& field, std::span<const float> brick_max, std::size_t i,
+                      int reach) {
+  const BrickCoord c = field.brickCoord(field.id(i));
+  const int nbt = field.bricksTheta();
+  const int t_span = std::min(2 * reach + 1, nbt);
+  const int x0 = std::max(0, c.bx - reach);
+  const int x1 = std::min(field.bricksX() - 1, c.bx + reach);
+  const int y0 = std::max(0, c.by - reach);
+  const int y1 = std::min(field.bricksY() - 1, c.by + reach);
+  float m = 0.0f;
+  for (int k = 0; k < t_span; ++k) {
+    const int bt = ((c.btheta - reach + k) % nbt + nbt) % nbt;
+    for (int by = y0; by <= y1; ++by) {
+      for (int bx = x0; bx <= x1; ++bx) {
+        const std::int32_t j = field.indexOf(field.brickId(bx, by, bt));
+        if (j >= 0) m = std::max(m, brick_max[static_cast<std::size_t>(j)]);
+      }
+    }
+  }
+  return m;
+}
+
 }  // namespace
+
+void inhibitRegionally(BrickField& field, float fraction, int reach, PassWorkspace& workspace) {
+  if (!(fraction > 0.0f) || field.empty()) return;
+  workspace.brick_max.resize(field.size());
+  workspace.thresholds.resize(field.size());
+  forBricks(field.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i != end; ++i) workspace.brick_max[i] = brickMaximum(field, i);
+  });
+  forBricks(field.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i != end; ++i) {
+      workspace.thresholds[i] = fraction * regionalMaximum(field, workspace.brick_max, i, reach);
+    }
+  });
+  workspace.keep.resize(field.size());
+  forBricks(field.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i != end; ++i) {
+      const float threshold = workspace.thresholds[i];
+      float* cells = field.data(i);
+      const BrickBox& box = field.box(i);
+      bool any = false;
+      for (int lt = box.lo[2]; lt <= box.hi[2]; ++lt) {
+        for (int ly = box.lo[1]; ly <= box.hi[1]; ++ly) {
+          float* row = cells + brickLocal(0, ly, lt);
+          for (int lx = 0; lx < kBrickEdge; ++lx) {
+            row[lx] = row[lx] > threshold ? row[lx] - threshold : 0.0f;
+            any |= row[lx] != 0.0f;
+          }
+        }
+      }
+      workspace.keep[i] = any ? 1 : 0;
+    }
+  });
+  field.compact(workspace.keep);
+}
 
 void inhibitGlobally(BrickField& field, float threshold, PassWorkspace& workspace) {
   if (!(threshold > 0.0f)) return;

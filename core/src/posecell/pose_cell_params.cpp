@@ -25,6 +25,8 @@ constexpr ParameterRange kSigmaTheta{0.0, 2.0};     // rad
 constexpr ParameterRange kExcitationCoefficient{0.0, 10.0};
 constexpr ParameterRange kInhibitionCoefficient{0.0, 1.0};
 constexpr ParameterRange kUnitFraction{0.0, 1.0};
+// Bricks: 1000 covers any network's brick lattice (beyond it nothing changes).
+constexpr ParameterRange kGlobalInhibitionReach{0.0, 1000.0};
 constexpr ParameterRange kOpenFraction{0.0, 1.0, false, true};
 // One pose spreads trilinearly over 2x2x2 cells: a smaller cap would cut every injection.
 constexpr ParameterRange kMaxActiveCells{8.0, 4294967296.0};
@@ -54,6 +56,7 @@ void validate(const PoseCellParams& p) {
   // Relative: a fraction of the maximum; absolute: of the activity, which sums to 1. Either
   // way 1 or more wipes out every cell.
   check("global_inhibition", p.global_inhibition, kOpenFraction);
+  check("global_inhibition_reach", p.global_inhibition_reach, kGlobalInhibitionReach, "bricks");
   check("prune_fraction", p.prune_fraction, kOpenFraction);
   if (p.max_active_cells != 0 &&
       !kMaxActiveCells.contains(static_cast<double>(p.max_active_cells))) {

@@ -73,6 +73,8 @@ void validate(const ViewCellParams& p) {
   check("inject_below_confidence", p.inject_below_confidence, kUnitInterval);
   check("inject_below_fit", p.inject_below_fit, kUnitInterval);
   check("max_injections", count(p.max_injections), kMaxInjections);
+  check("known_hypothesis_distance", p.known_hypothesis_distance, kDistanceUpTo10, "m");
+  check("known_hypothesis_angle", p.known_hypothesis_angle, kTurn, "rad");
 }
 
 }  // namespace bioloc

@@ -1,6 +1,7 @@
 #include "bioloc/core/viewcells/view_cell_relocalizer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "bioloc/core/error.hpp"
@@ -16,6 +17,23 @@ ViewCellRelocalizer::ViewCellRelocalizer(std::shared_ptr<ViewCells> cells,
     throw ConfigError("view cells: a store and a landmark extractor are both needed");
   }
   injections_.reserve(params_.max_injections);
+}
+
+bool ViewCellRelocalizer::isKnownHypothesis(const Pose2D& pose,
+                                            const PoseEstimate& estimate) const {
+  if (!(params_.known_hypothesis_distance > 0.0)) return false;
+  // Two matches of one scan that land on the same place count once, too.
+  const auto near = [&](const Pose2D& other) {
+    return std::hypot(pose.x - other.x, pose.y - other.y) <= params_.known_hypothesis_distance &&
+           std::abs(normalizeAngle(pose.theta - other.theta)) <= params_.known_hypothesis_angle;
+  };
+  for (const Hypothesis& h : estimate.hypotheses) {
+    if (near(h.pose)) return true;
+  }
+  for (const ViewCellInjection& injection : injections_) {
+    if (near(injection.pose)) return true;
+  }
+  return false;
 }
 
 const std::vector<ViewCellInjection>& ViewCellRelocalizer::observe(const LaserScan& scan,
@@ -38,9 +56,9 @@ const std::vector<ViewCellInjection>& ViewCellRelocalizer::observe(const LaserSc
   }
   const std::vector<ViewCellMatch> matches = cells_->match(landmark);
   if (!matches.empty()) ++stats_.recognitions;
-  const std::size_t n = std::min(matches.size(), params_.max_injections);
-  for (std::size_t k = 0; k < n; ++k) {
-    const ViewCellMatch& m = matches[k];
+  for (const ViewCellMatch& m : matches) {
+    if (injections_.size() == params_.max_injections) break;
+    if (isKnownHypothesis(m.hypothesis, estimate)) continue;
     injections_.push_back(ViewCellInjection{update, scan.stamp, m.id, m.hypothesis,
                                             params_.injection_energy * m.score, m.score});
   }

@@ -192,6 +192,33 @@ void inhibitGlobally(DenseVolume& v, double threshold) {
   for (double& a : v.v) a -= std::min(a, threshold);
 }
 
+void inhibitRegionally(DenseVolume& v, double fraction, int reach) {
+  const int nbt = (v.g.ntheta + kBrickEdge - 1) / kBrickEdge;
+  const auto near = [&](int a, int b, bool wraps) {
+    const int d = std::abs(a / kBrickEdge - b / kBrickEdge);
+    return (wraps ? std::min(d, nbt - d) : d) <= reach;
+  };
+  const DenseVolume in = v;
+  for (int t = 0; t < v.g.ntheta; ++t) {
+    for (int y = 0; y < v.g.ny; ++y) {
+      for (int x = 0; x < v.g.nx; ++x) {
+        double m = 0.0;
+        for (int t2 = 0; t2 < v.g.ntheta; ++t2) {
+          if (!near(t, t2, true)) continue;
+          for (int y2 = 0; y2 < v.g.ny; ++y2) {
+            if (!near(y, y2, false)) continue;
+            for (int x2 = 0; x2 < v.g.nx; ++x2) {
+              if (near(x, x2, false)) m = std::max(m, in.at(x2, y2, t2));
+            }
+          }
+        }
+        double& a = v.at(x, y, t);
+        a -= std::min(a, fraction * m);
+      }
+    }
+  }
+}
+
 void normalize(DenseVolume& v) {
   const double s = v.sum();
   for (double& a : v.v) a /= s;

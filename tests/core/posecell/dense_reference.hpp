@@ -61,6 +61,9 @@ DenseVolume excite(const DenseVolume& in, double sigma_xy_cells, double sigma_th
 DenseVolume inhibit(const DenseVolume& in, double sigma_xy_cells, double sigma_theta_cells,
                     double s, double truncation);
 void inhibitGlobally(DenseVolume& v, double threshold);
+/// in - min(in, fraction * M), M the largest cell whose 8x8x8 brick lies within `reach`
+/// bricks of the cell's along x and y and, circularly, along theta.
+void inhibitRegionally(DenseVolume& v, double fraction, int reach);
 void normalize(DenseVolume& v);
 void prune(DenseVolume& v, double fraction);
 

@@ -96,6 +96,11 @@ TEST(PoseCellParams, PresetsAndValidation) {
   bad = d;
   bad.observation_gamma = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(validate(bad), ConfigError);
+  bad = d;
+  bad.global_inhibition_reach = -1;
+  EXPECT_THROW(validate(bad), ConfigError);
+  bad.global_inhibition_reach = 0;  // the whole network, eq. 7 as printed
+  EXPECT_NO_THROW(validate(bad));
 }
 
 }  // namespace

@@ -7,19 +7,17 @@
 
 namespace bioloc::posecell::synthetic {
 
-SyntheticWorld makeLRoom(double field_sigma) {
-  GridGeometry geo;
-  geo.resolution = 0.05;
-  geo.width = 160;
-  geo.height = 100;
-  SyntheticWorld w;
-  w.occupied = Grid2D<std::uint8_t>(geo, 0);
+namespace {
+
+// The L-room's walls, shifted `dx` metres along x, marked in `occupied`.
+void markLRoom(Grid2D<std::uint8_t>& occupied, double dx) {
+  const GridGeometry& geo = occupied.geometry;
   auto solid = [&](double x0, double y0, double x1, double y1) {
     for (int iy = 0; iy < geo.height; ++iy) {
       for (int ix = 0; ix < geo.width; ++ix) {
-        const double x = geo.cellCenterX(ix);
+        const double x = geo.cellCenterX(ix) - dx;
         const double y = geo.cellCenterY(iy);
-        if (x >= x0 && x <= x1 && y >= y0 && y <= y1) w.occupied.at(ix, iy) = 1;
+        if (x >= x0 && x <= x1 && y >= y0 && y <= y1) occupied.at(ix, iy) = 1;
       }
     }
   };
@@ -31,6 +29,11 @@ SyntheticWorld makeLRoom(double field_sigma) {
   solid(2.0, 1.4, 2.4, 2.0);  // pillar
   solid(4.0, 3.5, 4.1, 4.9);  // wall stub from the top
   solid(6.5, 0.1, 6.6, 1.0);  // stub from the bottom
+}
+
+// Free mask and brute-force likelihood field of the occupancy already in `w`.
+void deriveFreeAndField(SyntheticWorld& w, double field_sigma) {
+  const GridGeometry& geo = w.occupied.geometry;
   w.free = Grid2D<std::uint8_t>(geo, 0);
   std::vector<std::pair<double, double>> walls;
   for (int iy = 0; iy < geo.height; ++iy) {
@@ -55,6 +58,32 @@ SyntheticWorld makeLRoom(double field_sigma) {
           static_cast<float>(std::exp(-d2 / (2.0 * field_sigma * field_sigma)));
     }
   }
+}
+
+}  // namespace
+
+SyntheticWorld makeLRoom(double field_sigma) {
+  GridGeometry geo;
+  geo.resolution = 0.05;
+  geo.width = 160;
+  geo.height = 100;
+  SyntheticWorld w;
+  w.occupied = Grid2D<std::uint8_t>(geo, 0);
+  markLRoom(w.occupied, 0.0);
+  deriveFreeAndField(w, field_sigma);
+  return w;
+}
+
+SyntheticWorld makeTwinLRooms(double field_sigma) {
+  GridGeometry geo;
+  geo.resolution = 0.05;
+  geo.width = 360;  // 0.5 m, a room, 1 m, a room, 0.5 m
+  geo.height = 100;
+  SyntheticWorld w;
+  w.occupied = Grid2D<std::uint8_t>(geo, 0);
+  markLRoom(w.occupied, kTwinOffset);
+  markLRoom(w.occupied, kTwinOffset + kTwinShift);
+  deriveFreeAndField(w, field_sigma);
   return w;
 }
 

@@ -84,6 +84,36 @@ TEST(ViewCellRelocalizer, PoorFitInjectsAtStoredPoseComposedWithTheMatch) {
   EXPECT_EQ(f.relocalizer->stats().injections, 1u);
 }
 
+// Injections add hypotheses; they never reinforce one the localizer already holds, whose
+// weight is the scans' to set (a symmetric world: the scans fit every copy alike).
+TEST(ViewCellRelocalizer, AMatchOnAHypothesisAlreadyHeldInjectsNothing) {
+  const Pose2D offset{0.8, -0.5, 0.6};
+  Fixture f(seenFrom(roomCorners(), offset));
+  const Pose2D match = compose(f.recorded, offset);
+  LaserScan scan;
+  // Two places held, the match on the lighter one (0.3 m and 0.2 rad from it).
+  PoseEstimate held = confidentAt({0, 0, 0});
+  held.confidence = 0.5;
+  held.hypotheses.push_back(Hypothesis{{0, 0, 0}, Eigen::Matrix3d::Identity(), 0.5});
+  held.hypotheses.push_back(Hypothesis{{match.x + 0.3, match.y, normalizeAngle(match.theta + 0.2)},
+                                       Eigen::Matrix3d::Identity(),
+                                       0.5});
+  EXPECT_TRUE(f.relocalizer->observe(scan, held, 0.2, 1).empty());
+  EXPECT_EQ(f.relocalizer->stats().recognitions, 1u);
+  EXPECT_EQ(f.relocalizer->stats().injections, 0u);
+  // The same place turned by more than known_hypothesis_angle is another hypothesis.
+  PoseEstimate turned = held;
+  turned.hypotheses.clear();
+  turned.hypotheses.push_back(Hypothesis{
+      {match.x, match.y, normalizeAngle(match.theta + 0.7)}, Eigen::Matrix3d::Identity(), 1.0});
+  EXPECT_EQ(f.relocalizer->observe(scan, turned, 0.2, 2).size(), 1u);
+  // known_hypothesis_distance 0: every match injects, as eq. 8 is printed.
+  ViewCellParams always;
+  always.known_hypothesis_distance = 0.0;
+  Fixture g(seenFrom(roomCorners(), offset), always);
+  EXPECT_EQ(g.relocalizer->observe(scan, held, 0.2, 1).size(), 1u);
+}
+
 TEST(ViewCellRelocalizer, ConfidentAndWellFittingStaysSilentWithoutExtracting) {
   Fixture f(seenFrom(roomCorners(), {0.3, 0.1, 0.2}));
   LaserScan scan;

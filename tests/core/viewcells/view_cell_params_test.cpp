@@ -57,6 +57,8 @@ TEST(ViewCellParams, ValidationRejectsEachBadField) {
       {"inject_below_confidence", [&](ViewCellParams& p) { p.inject_below_confidence = nan; }},
       {"inject_below_fit", [](ViewCellParams& p) { p.inject_below_fit = 1.5; }},
       {"max_injections", [](ViewCellParams& p) { p.max_injections = 0; }},
+      {"known_hypothesis_distance", [](ViewCellParams& p) { p.known_hypothesis_distance = -1; }},
+      {"known_hypothesis_angle", [&](ViewCellParams& p) { p.known_hypothesis_angle = nan; }},
   };
   for (const BadCase& c : cases) {
     ViewCellParams params;

@@ -53,6 +53,14 @@ struct PoseCellParams {
   double global_inhibition = 0.02;
   /// @brief Whether global_inhibition is a fraction of the maximum (true) or absolute.
   bool global_inhibition_relative = true;
+  /// @brief Relative global inhibition compares a cell with the largest activity within
+  /// this many bricks (8 cells: 0.8 m and 40 degrees at the default cell sizes) along x, y
+  /// and theta, not with the whole network's: packets farther apart do not compete, so
+  /// equally supported places keep their activity until the scans separate them (a
+  /// symmetric world) instead of the strongest starving the others. One packet alone is
+  /// inhibited exactly as by the whole-network maximum. 0: the whole network (eq. 7 as
+  /// printed, winner-take-all between packets).
+  int global_inhibition_reach = 2;
 
   /// @brief After normalization, cells below this fraction of the maximum are dropped.
   double prune_fraction = 1e-3;

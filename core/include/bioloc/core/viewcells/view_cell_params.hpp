@@ -102,6 +102,13 @@ struct ViewCellParams {
   double inject_below_fit = 0.75;
   /// @brief At most this many competing hypotheses injected per scan.
   std::size_t max_injections = 3;
+  /// @brief A match that lies within this distance (metres) and known_hypothesis_angle of
+  /// a hypothesis the localizer already holds injects nothing: an injection adds a
+  /// hypothesis, it never reinforces one, so the scans alone weigh the places they all
+  /// fit (a symmetric world). 0: every match injects (reinforcing what is there).
+  double known_hypothesis_distance = 0.5;
+  /// @brief ... and within this heading difference, radians.
+  double known_hypothesis_angle = 0.5;
 };
 
 /// @brief Throws ParameterError (a ConfigError) naming the first parameter outside its

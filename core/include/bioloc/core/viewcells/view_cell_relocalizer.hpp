@@ -37,8 +37,10 @@ struct ViewCellStats {
 /// the scan's fit at that estimate. While localization is uncertain (low packet share or
 /// poor fit) the scan is turned into a landmark and matched against the stored view cells;
 /// each verified match is a competing hypothesis at stored pose ∘ relative transform, with
-/// energy s_v · score. When confident (and enabled) novel view cells are registered at the
-/// estimate, as the paper does during localization.
+/// energy s_v · score. A match at a place the estimate already lists among its hypotheses
+/// (known_hypothesis_distance/angle) injects nothing: injections add hypotheses and leave
+/// the weighing of existing ones to the scans. When confident (and enabled) novel view cells are
+/// registered at the estimate, as the paper does during localization.
 class ViewCellRelocalizer {
  public:
   /// @brief Throws ConfigError for invalid params or a null store/extractor.
@@ -61,6 +63,10 @@ class ViewCellRelocalizer {
   [[nodiscard]] const ViewCellParams& params() const { return params_; }
 
  private:
+  // Whether `pose` is within known_hypothesis_distance/angle of one of the estimate's
+  // hypotheses or of an injection already chosen for this scan.
+  [[nodiscard]] bool isKnownHypothesis(const Pose2D& pose, const PoseEstimate& estimate) const;
+
   std::shared_ptr<ViewCells> cells_;
   std::shared_ptr<const LandmarkExtractor> extractor_;
   ViewCellParams params_;

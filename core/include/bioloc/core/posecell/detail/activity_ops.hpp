@@ -9,6 +9,14 @@ namespace bioloc::posecell {
 /// all zero are dropped.
 void inhibitGlobally(BrickField& field, float threshold, PassWorkspace& workspace);
 
+/// @brief Global inhibition (eq. 7) relative to the activity nearby: in every brick,
+/// PC -= min(PC, fraction * M), M the largest cell of the bricks within `reach` bricks
+/// along x, y and theta (theta wraps). Packets farther apart than that do not compete, so
+/// a weaker one is trimmed like a stronger one, in proportion to its own peak, instead of
+/// being starved by the strongest; where every active brick lies within reach of the
+/// maximum this is inhibitGlobally(fraction * max). Bricks left all zero are dropped.
+void inhibitRegionally(BrickField& field, float fraction, int reach, PassWorkspace& workspace);
+
 /// @brief Scales the activity to sum 1 (sum taken in a fixed order). Returns the sum
 /// before scaling; a field summing to 0 (or not finite) is cleared.
 double normalizeActivity(BrickField& field);

@@ -60,6 +60,8 @@ class PassWorkspace {
   std::vector<std::uint8_t> marks;  ///< one per lattice brick, all 0 between passes
   std::vector<std::uint32_t> ids;   ///< candidate output bricks
   std::vector<std::uint8_t> keep;   ///< per output brick: holds a nonzero cell
+  std::vector<float> brick_max;     ///< per brick: its largest cell (regional inhibition)
+  std::vector<float> thresholds;    ///< per brick: the threshold of regional inhibition
   tbb::enumerable_thread_specific<Scratch> scratch;
 };
 
