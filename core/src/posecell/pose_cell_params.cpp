@@ -25,8 +25,9 @@ constexpr ParameterRange kSigmaTheta{0.0, 2.0};     // rad
 constexpr ParameterRange kExcitationCoefficient{0.0, 10.0};
 constexpr ParameterRange kInhibitionCoefficient{0.0, 1.0};
 constexpr ParameterRange kUnitFraction{0.0, 1.0};
-// Bricks: 1000 covers any network's brick lattice (beyond it nothing changes).
-constexpr ParameterRange kGlobalInhibitionReach{0.0, 1000.0};
+// Bricks: each brick looks at up to (2 reach + 1)^3 others, 9 800 at 16 (12.8 m and every
+// heading at the default sizes); a region wider than that is the whole network (0).
+constexpr ParameterRange kGlobalInhibitionReach{0.0, 16.0};
 constexpr ParameterRange kOpenFraction{0.0, 1.0, false, true};
 // One pose spreads trilinearly over 2x2x2 cells: a smaller cap would cut every injection.
 constexpr ParameterRange kMaxActiveCells{8.0, 4294967296.0};

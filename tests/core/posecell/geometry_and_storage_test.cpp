@@ -99,6 +99,8 @@ TEST(PoseCellParams, PresetsAndValidation) {
   bad = d;
   bad.global_inhibition_reach = -1;
   EXPECT_THROW(validate(bad), ConfigError);
+  bad.global_inhibition_reach = 17;
+  EXPECT_THROW(validate(bad), ConfigError);
   bad.global_inhibition_reach = 0;  // the whole network, eq. 7 as printed
   EXPECT_NO_THROW(validate(bad));
 }
