@@ -24,15 +24,16 @@ std::unique_ptr<PoseCellLocalizer> makePoseCells(const PoseCellSetup& p, const O
                                                  SharedLikelihoodGrid& field) {
   validate(p);
   // The refinement always reads the smooth field; the observation reads it too unless
-  // the paper's occupancy 2x2-max grid or a field of its own is asked for. One grid,
-  // shared, in the default.
+  // the paper's occupancy 2x2-max grid or a wider field is asked for (or the map is too
+  // coarse for the refinement's: observationFieldSigma()). One grid, shared, on the
+  // bundled 0.05 m maps.
   field = shareGrid(buildLikelihoodField(map, p.field));
   SharedLikelihoodGrid observation = field;
+  const double observation_sigma = observationFieldSigma(p, map.geometry().resolution);
   if (p.observation == PoseCellObservation::OccupancyMax) {
     observation = shareGrid(buildOccupancyMaxGrid(map));
-  } else if (p.observation_field_sigma > 0.0) {
-    observation =
-        shareGrid(buildLikelihoodField(map, {p.observation_field_sigma, p.field.max_distance}));
+  } else if (observation_sigma != p.field.sigma) {
+    observation = shareGrid(buildLikelihoodField(map, {observation_sigma, p.field.max_distance}));
   }
   return std::make_unique<PoseCellLocalizer>(std::move(observation), field, map.freeMask(),
                                              p.network);

@@ -52,6 +52,7 @@ void forEachPoseCellField(PoseCellSetup& s, Visit&& visit) {
   visit("field_sigma", s.field.sigma);
   visit("field_max_distance", s.field.max_distance);
   visit("observation_field_sigma", s.observation_field_sigma);
+  visit("observation_field_min_resolutions", s.observation_field_min_resolutions);
   visit("observation", s.observation);
   visit("update_min_d", s.gate.min_distance);
   visit("update_min_a", s.gate.min_angle);

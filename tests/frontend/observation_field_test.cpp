@@ -1,7 +1,8 @@
-// posecell.observation_field_sigma: the observation update reads a field of its own, wider
-// than the refinement's. On the bundled campus (long beams, 0.1 m cells on a 0.1 m map) a
-// start 3 m wide around the truth then settles on the truth; with the shared 0.1 m field
-// the network settles 7.7 m away (docs/PERFORMANCE.md, "The bundled campus case").
+// posecell.observation_field_sigma and observation_field_min_resolutions: the observation
+// update reads a field of its own, wider than the refinement's. On the bundled campus (long beams,
+// 0.1 m cells on a 0.1 m map) a start 3 m wide around the truth then settles on the truth; with the
+// shared 0.1 m field the network settles 7.7 m away (docs/PERFORMANCE.md, "The bundled campus
+// case").
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
@@ -11,10 +12,13 @@
 
 #include "bioloc/core/error.hpp"
 #include "bioloc/core/localizer_config.hpp"
+#include "bioloc/frontend/carmen_reader.hpp"
+#include "bioloc/frontend/carmen_writer.hpp"
 #include "bioloc/frontend/case_directory.hpp"
 #include "bioloc/frontend/localization_run.hpp"
 #include "bioloc/frontend/tum_io.hpp"
 #include "bioloc/maps/map_loader.hpp"
+#include "support/scratch_files.hpp"
 
 namespace bioloc {
 namespace {
@@ -67,6 +71,59 @@ TEST(ObservationField, TheSameTrajectoryForOneAndTwoThreads) {
   }
 }
 
+TEST(ObservationField, TheFieldIsAtLeastTwoMapResolutionsWideByDefault) {
+  PoseCellSetup setup;  // field_sigma 0.1 m
+  // A 0.05 m map: already two resolutions, so the refinement's field is shared.
+  EXPECT_EQ(observationFieldSigma(setup, 0.05), setup.field.sigma);
+  EXPECT_DOUBLE_EQ(observationFieldSigma(setup, 0.1), 0.2);
+  setup.observation_field_min_resolutions = 0.0;
+  EXPECT_EQ(observationFieldSigma(setup, 0.1), setup.field.sigma);
+  setup.observation_field_min_resolutions = 3.0;
+  EXPECT_DOUBLE_EQ(observationFieldSigma(setup, 0.1), 0.3);
+  setup.observation_field_sigma = 0.15;  // an explicit sigma wins
+  EXPECT_EQ(observationFieldSigma(setup, 0.1), 0.15);
+}
+
+// The campus log cut after its first `scans` scans (every message up to the next scan).
+std::filesystem::path firstScansOfTheCampus(const test::ScratchDir& dir, std::size_t scans) {
+  const std::filesystem::path path = dir.file("run.log");
+  carmen::LogReader reader(kCampus.runLog());
+  carmen::LogWriter writer(path);
+  std::size_t seen = 0;
+  while (const std::optional<carmen::Message> m = reader.next()) {
+    if (std::holds_alternative<carmen::LaserMessage>(*m) && seen++ == scans) break;
+    writer.write(*m);
+  }
+  writer.close();
+  return path;
+}
+
+// Position error of the last pose of a global start over the campus's first `scans` scans.
+double lastErrorOfAGlobalStart(const LocalizationConfig& config, std::size_t scans) {
+  const test::ScratchDir dir;
+  LocalizationRunOptions options;
+  options.config = config;
+  const Trajectory run =
+      runLocalization(loadMap(kCampus.mapYaml()), firstScansOfTheCampus(dir, scans), options)
+          .trajectory;
+  const Trajectory truth = readTum(kCampus.groundTruth());
+  EXPECT_EQ(run.size(), scans);
+  if (run.empty() || run.size() > truth.size()) return INFINITY;
+  const Pose2D& a = run.back().pose;
+  const Pose2D& b = truth[run.size() - 1].pose;
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
+
+TEST(ObservationField, TheDefaultGlobalStartConvergesOnTheCampus) {
+  // Converged after 7 scans (1.2 s of log) with the defaults; with the refinement's 0.1 m
+  // field on the 0.1 m map it settles on a wrong place 38-76 m away.
+  constexpr std::size_t kScans = 15;
+  EXPECT_LT(lastErrorOfAGlobalStart(localizationPreset("default"), kScans), 0.3);
+  LocalizationConfig narrow = localizationPreset("default");
+  narrow.posecell.observation_field_min_resolutions = 0.0;
+  EXPECT_GT(lastErrorOfAGlobalStart(narrow, kScans), 5.0);
+}
+
 TEST(ObservationField, ANegativeSigmaIsRejectedByName) {
   LocalizationConfig config = localizationPreset("default");
   config.posecell.observation_field_sigma = -0.1;
@@ -75,6 +132,19 @@ TEST(ObservationField, ANegativeSigmaIsRejectedByName) {
     FAIL() << "accepted a negative observation_field_sigma";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("posecell.observation_field_sigma"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ObservationField, ANegativeMinimumIsRejectedByName) {
+  LocalizationConfig config = localizationPreset("default");
+  config.posecell.observation_field_min_resolutions = -1.0;
+  try {
+    validate(config);
+    FAIL() << "accepted a negative observation_field_min_resolutions";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("posecell.observation_field_min_resolutions"),
+              std::string::npos)
         << e.what();
   }
 }

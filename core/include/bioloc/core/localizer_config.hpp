@@ -30,12 +30,27 @@ struct PoseCellSetup {
   /// (an outdoor campus); a wider one for the observation alone keeps the refinement's
   /// accuracy (docs/POSECELL.md).
   double observation_field_sigma = 0.0;
+  /// Without observation_field_sigma: the observation's field is at least this many map
+  /// resolutions wide (σ = max(field.sigma, this × resolution); 0: no minimum). A wall lies
+  /// anywhere in its map cell and an endpoint is read at its map cell, so a perfect beam is
+  /// off by up to about one resolution: a field as narrow as that (0.1 m on a 0.1 m map)
+  /// gives the true pose 0.80 of a perfect fit on the bundled campus's first scan, where a
+  /// wrong place 38 m away scores more, and the global start never converges. Two
+  /// resolutions give the true pose 0.94 (docs/POSECELL.md). On the 0.05 m maps the default
+  /// field (0.1 m) is already two resolutions wide: nothing changes there.
+  double observation_field_min_resolutions = 2.0;
   PoseCellObservation observation = PoseCellObservation::LikelihoodField;
   /// Update gating; zero means every scan updates the network.
   UpdateGate gate{0.0, 0.0};
   /// The local view cells (used when a run has landmarks).
   ViewCellParams viewcells;
 };
+
+/// @brief The σ of the likelihood field the pose-cell observation update reads on a map of
+/// `map_resolution` (m): observation_field_sigma when set, else field.sigma widened to
+/// observation_field_min_resolutions × map_resolution. Equal to field.sigma: the observation
+/// shares the refinement's field.
+[[nodiscard]] double observationFieldSigma(const PoseCellSetup& setup, double map_resolution);
 
 /// @brief Parameters of both localizers; one YAML file holds any subset of them
 /// (bioloc/frontend/localization_config.hpp reads and writes it).
