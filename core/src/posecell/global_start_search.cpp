@@ -17,6 +17,11 @@ constexpr std::size_t kTopGrain = 64;
 constexpr std::size_t kBatchGrain = 8;
 // Children of a block: 2 x 2 blocks of the level below, same theta layer.
 constexpr int kChildren = 4;
+// Cells of a block of kDenseLevel.
+constexpr int kDenseSide = 1 << GlobalStartSearch::kDenseLevel;
+constexpr std::size_t kDenseCells = static_cast<std::size_t>(kDenseSide) * kDenseSide;
+static_assert(kDenseSide == kBrickEdge, "blockScores() scores one brick's footprint");
+static_assert(GlobalStartSearch::kDenseLevel <= GlobalStartSearch::kTopLevel);
 
 }  // namespace
 
@@ -165,9 +170,16 @@ void GlobalStartSearch::seedTopLevel(const ObservationModel& model) {
 
 void GlobalStartSearch::expandBatch(const ObservationModel& model) {
   children_.assign(batch_.size() * kChildren, Child{});
+  block_scores_.resize(batch_.size() * kDenseCells);
   parallelFor(batch_.size(), kBatchGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t j = begin; j != end; ++j) {
       const Node& parent = batch_[j];
+      if (parent.level == kDenseLevel) {
+        model.blockScores(static_cast<int>(parent.bx) * kDenseSide,
+                          static_cast<int>(parent.by) * kDenseSide, parent.itheta,
+                          block_scores_.data() + j * kDenseCells);
+        continue;
+      }
       const int level = parent.level - 1;
       for (int c = 0; c < kChildren; ++c) {
         const std::uint32_t bx = parent.bx * 2 + static_cast<std::uint32_t>(c & 1);
@@ -189,25 +201,44 @@ void GlobalStartSearch::expandBatch(const ObservationModel& model) {
   });
 }
 
+void GlobalStartSearch::mergeCell(float score, int ix, int iy, int itheta, double t) {
+  ++stats_.scored;
+  best_ = std::max(best_, score);
+  if (score > 0.0f && static_cast<double>(score) >= t) {
+    leaves_.push_back(ScoredCell{score, ix, iy, itheta});
+  }
+}
+
 void GlobalStartSearch::mergeBatch() {
   const double t = threshold();
-  for (const Child& c : children_) {
-    if (!c.valid) continue;
-    const Node& n = c.node;
-    if (n.level == 0) {
-      ++stats_.scored;
-      const auto score = static_cast<float>(n.bound);
-      best_ = std::max(best_, score);
-      if (score > 0.0f && n.bound >= t) {
-        leaves_.push_back(ScoredCell{score, static_cast<int>(n.bx), static_cast<int>(n.by),
-                                     static_cast<int>(n.itheta)});
+  for (std::size_t j = 0; j < batch_.size(); ++j) {
+    const Node& parent = batch_[j];
+    if (parent.level == kDenseLevel) {
+      const float* scores = block_scores_.data() + j * kDenseCells;
+      const int ix0 = static_cast<int>(parent.bx) * kDenseSide;
+      const int iy0 = static_cast<int>(parent.by) * kDenseSide;
+      for (int ly = 0; ly < kDenseSide; ++ly) {
+        for (int lx = 0; lx < kDenseSide; ++lx) {
+          if (!blockFree(0, ix0 + lx, iy0 + ly)) continue;
+          mergeCell(scores[ly * kDenseSide + lx], ix0 + lx, iy0 + ly, parent.itheta, t);
+        }
       }
       continue;
     }
-    ++stats_.bounded;
-    if (n.bound >= t && n.bound > 0.0) {
-      heap_.push_back(n);
-      std::push_heap(heap_.begin(), heap_.end(), lowerPriority);
+    for (int k = 0; k < kChildren; ++k) {
+      const Child& c = children_[j * kChildren + static_cast<std::size_t>(k)];
+      if (!c.valid) continue;
+      const Node& n = c.node;
+      if (n.level == 0) {
+        mergeCell(static_cast<float>(n.bound), static_cast<int>(n.bx), static_cast<int>(n.by),
+                  static_cast<int>(n.itheta), t);
+        continue;
+      }
+      ++stats_.bounded;
+      if (n.bound >= t && n.bound > 0.0) {
+        heap_.push_back(n);
+        std::push_heap(heap_.begin(), heap_.end(), lowerPriority);
+      }
     }
   }
 }

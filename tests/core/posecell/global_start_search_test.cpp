@@ -249,6 +249,34 @@ TEST_P(GlobalStartOnRandomWorlds, BlockBoundsBoundEveryCellOfTheirBlock) {
   }
 }
 
+TEST_P(GlobalStartOnRandomWorlds, BlockScoresAreTheCellScoresBitForBit) {
+  // Every 8 x 8 block of the network (those at its edges hold cells off it, scored 0), rows
+  // through the padded copy where the block's reads stay in it and cell by cell elsewhere.
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const RandomWorld w = makeWorld(seed, GetParam(), seed % 2 == 0 ? 0.25f : 0.0f);
+    const PoseCellGeometry g = networkOf(w);
+    ObservationModel model(shareGrid(w.field), g);
+    ASSERT_GT(model.prepareAllLayers(w.scan, 90), 0u);
+    std::vector<float> scores(static_cast<std::size_t>(kBrickEdge * kBrickEdge));
+    for (int t = 0; t < g.ntheta; t += 7) {
+      for (int iy0 = 0; iy0 < g.ny; iy0 += kBrickEdge) {
+        for (int ix0 = 0; ix0 < g.nx; ix0 += kBrickEdge) {
+          model.blockScores(ix0, iy0, t, scores.data());
+          for (int ly = 0; ly < kBrickEdge; ++ly) {
+            for (int lx = 0; lx < kBrickEdge; ++lx) {
+              const int ix = ix0 + lx;
+              const int iy = iy0 + ly;
+              const float expected = ix < g.nx && iy < g.ny ? model.cellScore(ix, iy, t) : 0.0f;
+              ASSERT_EQ(scores[static_cast<std::size_t>(ly * kBrickEdge + lx)], expected)
+                  << "seed " << seed << " cell " << ix << "," << iy << "," << t;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST_P(GlobalStartOnRandomWorlds, KeepsExactlyWhatScoringEveryFreeCellKeeps) {
   for (unsigned seed = 1; seed <= 6; ++seed) {
     const RandomWorld w = makeWorld(seed, GetParam(), seed % 3 == 0 ? 0.3f : 1e-20f);
@@ -271,7 +299,10 @@ TEST_P(GlobalStartOnRandomWorlds, KeepsExactlyWhatScoringEveryFreeCellKeeps) {
       // The exhaustive best cell is among them.
       EXPECT_TRUE(std::any_of(kept.begin(), kept.end(),
                               [&](const ScoredCell& c) { return c.score == all.best; }));
-      if (ratio >= 0.25 && max_cells == 0) {
+      // Where endpoints off the map score 0.3 (seed % 3 == 0) the blocks of 8 x 8 cells,
+      // scored whole once their bound passes, cover every free cell at the lower ratios.
+      const bool distinctive = ratio >= 0.9 || (ratio >= 0.25 && seed % 3 != 0);
+      if (distinctive && max_cells == 0) {
         EXPECT_LT(search.stats().scored, all.free_cells.size())
             << "seed " << seed << ": the search scored every free cell";
       }

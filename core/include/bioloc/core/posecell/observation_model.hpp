@@ -60,6 +60,11 @@ class ObservationModel {
   /// @brief The sum over the prepared beams that apply() computes for cell (ix, iy,
   /// itheta): the same grid reads in the same order, hence the same bits.
   [[nodiscard]] float cellScore(int ix, int iy, int itheta) const;
+  /// @brief cellScore() of the kBrickEdge x kBrickEdge cells from (ix0, iy0) at layer itheta
+  /// (ix0 and iy0 multiples of kBrickEdge: one brick's x-y footprint) into
+  /// scores[ly * kBrickEdge + lx], the same bits; a row is read as one vector load per beam
+  /// where every read of the block stays inside the padded copy. Cells off the network get 0.
+  void blockScores(int ix0, int iy0, int itheta, float* scores) const;
   /// @brief Quanta of `pooled` whose sum bounds, beam by beam, the cellScore() of every
   /// cell of [ix0, ix1] x [iy0, iy1] at layer itheta: each beam's reads over the block lie
   /// in one window of the grid, bounded by one look-up. A block wider than the pooled

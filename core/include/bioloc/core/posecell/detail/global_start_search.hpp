@@ -32,18 +32,23 @@ struct GlobalStartStats {
 /// @brief Which cells of a uniform belief over the free cells deserve activity after the
 /// first scan, found coarse to fine instead of by scoring every free cell.
 ///
-/// Blocks of 2^k x 2^k cells of one theta layer (k = 0 .. kTopLevel) are bounded by
-/// ObservationModel::blockBound() on max-pooled likelihood grids and expanded best bound
-/// first, in batches scored in parallel (the batches depend on bounds only, so the result is
-/// the same for any thread count). A cell is kept when its exact score s (cellScore())
-/// is positive and s >= max(ratio * s_best, s_N), s_N the max_cells-th best score (0: no
-/// such limit); a block whose bound is below that threshold holds no kept cell, so the kept
-/// set is exactly what scoring every free cell would keep. Of more than max_cells kept
+/// Blocks of 2^k x 2^k cells of one theta layer (k = kDenseLevel .. kTopLevel) are bounded
+/// by ObservationModel::blockBound() on max-pooled likelihood grids and expanded best bound
+/// first, in batches scored in parallel; a block of kDenseLevel is expanded by scoring all
+/// its cells (ObservationModel::blockScores(): a row of cells per vector load), which costs
+/// less than bounding the two levels below it and scoring the survivors one by one (the batches
+/// depend on bounds only, so the result is the same for any thread count). A cell is kept when its
+/// exact score s (cellScore()) is positive and s >= max(ratio * s_best, s_N), s_N the max_cells-th
+/// best score (0: no such limit); a block whose bound is below that threshold holds no kept cell,
+/// so the kept set is exactly what scoring every free cell would keep. Of more than max_cells kept
 /// cells (ties at s_N), the first in (score descending, theta, y, x) order stay.
 class GlobalStartSearch {
  public:
   /// @brief Blocks of the coarsest level are 2^kTopLevel cells on a side.
   static constexpr int kTopLevel = 5;
+  /// @brief Blocks of 2^kDenseLevel cells on a side (one brick's x-y footprint) are
+  /// scored cell by cell rather than bounded further.
+  static constexpr int kDenseLevel = 3;
 
   GlobalStartSearch() = default;
   /// @brief Pools `grid` (the grid `model` reads) deep enough for the coarsest blocks.
@@ -84,6 +89,7 @@ class GlobalStartSearch {
   void seedTopLevel(const ObservationModel& model);
   void expandBatch(const ObservationModel& model);
   void mergeBatch();
+  void mergeCell(float score, int ix, int iy, int itheta, double t);
   [[nodiscard]] double threshold() const;
   void capLeaves(std::size_t max_cells);
 
@@ -101,6 +107,7 @@ class GlobalStartSearch {
   std::vector<std::uint64_t> top_sums_;  // the coarsest level's bounds, row by row
   std::vector<Node> batch_;
   std::vector<Child> children_;
+  std::vector<float> block_scores_;  // per batch block of kDenseLevel: its cells' scores
   std::vector<ScoredCell> leaves_;
   float best_ = 0.0f;
   float cap_score_ = 0.0f;  // the max_cells-th best score once that many were found
