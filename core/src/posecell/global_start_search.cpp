@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <tbb/parallel_sort.h>
+
 #include "bioloc/core/detail/parallel_loops.hpp"
 
 namespace bioloc::posecell {
@@ -17,10 +19,13 @@ constexpr std::size_t kTopGrain = 64;
 constexpr std::size_t kBatchGrain = 8;
 // Children of a block: 2 x 2 blocks of the level below, same theta layer.
 constexpr int kChildren = 4;
-// Cells of a block of kDenseLevel.
+// A block of kDenseLevel: its side in cells and in bricks, its cells.
 constexpr int kDenseSide = 1 << GlobalStartSearch::kDenseLevel;
+constexpr int kDenseBricks = kDenseSide / kBrickEdge;
 constexpr std::size_t kDenseCells = static_cast<std::size_t>(kDenseSide) * kDenseSide;
-static_assert(kDenseSide == kBrickEdge, "blockScores() scores one brick's footprint");
+constexpr std::size_t kBrickFootprint = static_cast<std::size_t>(kBrickEdge) * kBrickEdge;
+static_assert(kDenseBricks >= 1 && kDenseBricks * kBrickEdge == kDenseSide,
+              "blockScores() scores whole brick footprints");
 static_assert(GlobalStartSearch::kDenseLevel <= GlobalStartSearch::kTopLevel);
 
 }  // namespace
@@ -28,8 +33,8 @@ static_assert(GlobalStartSearch::kDenseLevel <= GlobalStartSearch::kTopLevel);
 GlobalStartSearch::GlobalStartSearch(const LikelihoodGrid& grid, const ObservationModel& model,
                                      const PoseCellGeometry& cells)
     : cells_(cells),
-      // From the window of the finest blocks (2 x 2 cells) to that of the coarsest.
-      pooled_(grid, std::max(1, ceilLog2(model.readSpan(2))),
+      // From the window of the finest blocks bounded (kDenseLevel) to that of the coarsest.
+      pooled_(grid, std::max(1, ceilLog2(model.readSpan(1 << kDenseLevel))),
               std::max(1, ceilLog2(model.readSpan(1 << kTopLevel)))),
       top_level_(kTopLevel) {}
 
@@ -121,7 +126,9 @@ bool GlobalStartSearch::run(ObservationModel& model, const LaserScan& scan, std:
     });
     kept.resize(max_cells);
   }
-  std::sort(kept.begin(), kept.end(), [](const ScoredCell& a, const ScoredCell& b) {
+  // Cells are distinct, so the order is total: the same result for any thread count (a
+  // scan that is not distinctive keeps millions, whose serial sort cost a tenth of the search).
+  tbb::parallel_sort(kept.begin(), kept.end(), [](const ScoredCell& a, const ScoredCell& b) {
     if (a.itheta != b.itheta) return a.itheta < b.itheta;
     if (a.iy != b.iy) return a.iy < b.iy;
     return a.ix < b.ix;
@@ -175,9 +182,18 @@ void GlobalStartSearch::expandBatch(const ObservationModel& model) {
     for (std::size_t j = begin; j != end; ++j) {
       const Node& parent = batch_[j];
       if (parent.level == kDenseLevel) {
-        model.blockScores(static_cast<int>(parent.bx) * kDenseSide,
-                          static_cast<int>(parent.by) * kDenseSide, parent.itheta,
-                          block_scores_.data() + j * kDenseCells);
+        // Brick by brick (each a footprint of kBrickEdge x kBrickEdge cells), those on the
+        // network only.
+        for (int b = 0; b < kDenseBricks * kDenseBricks; ++b) {
+          const int ix0 =
+              static_cast<int>(parent.bx) * kDenseSide + (b % kDenseBricks) * kBrickEdge;
+          const int iy0 =
+              static_cast<int>(parent.by) * kDenseSide + (b / kDenseBricks) * kBrickEdge;
+          if (ix0 >= cells_.nx || iy0 >= cells_.ny) continue;
+          model.blockScores(ix0, iy0, parent.itheta,
+                            block_scores_.data() + j * kDenseCells +
+                                static_cast<std::size_t>(b) * kBrickFootprint);
+        }
         continue;
       }
       const int level = parent.level - 1;
@@ -214,13 +230,17 @@ void GlobalStartSearch::mergeBatch() {
   for (std::size_t j = 0; j < batch_.size(); ++j) {
     const Node& parent = batch_[j];
     if (parent.level == kDenseLevel) {
-      const float* scores = block_scores_.data() + j * kDenseCells;
-      const int ix0 = static_cast<int>(parent.bx) * kDenseSide;
-      const int iy0 = static_cast<int>(parent.by) * kDenseSide;
-      for (int ly = 0; ly < kDenseSide; ++ly) {
-        for (int lx = 0; lx < kDenseSide; ++lx) {
-          if (!blockFree(0, ix0 + lx, iy0 + ly)) continue;
-          mergeCell(scores[ly * kDenseSide + lx], ix0 + lx, iy0 + ly, parent.itheta, t);
+      for (int b = 0; b < kDenseBricks * kDenseBricks; ++b) {
+        const float* scores =
+            block_scores_.data() + j * kDenseCells + static_cast<std::size_t>(b) * kBrickFootprint;
+        const int ix0 = static_cast<int>(parent.bx) * kDenseSide + (b % kDenseBricks) * kBrickEdge;
+        const int iy0 = static_cast<int>(parent.by) * kDenseSide + (b / kDenseBricks) * kBrickEdge;
+        for (int ly = 0; ly < kBrickEdge; ++ly) {
+          for (int lx = 0; lx < kBrickEdge; ++lx) {
+            // blockFree() is false off the network, whose bricks were not scored.
+            if (!blockFree(0, ix0 + lx, iy0 + ly)) continue;
+            mergeCell(scores[ly * kBrickEdge + lx], ix0 + lx, iy0 + ly, parent.itheta, t);
+          }
         }
       }
       continue;

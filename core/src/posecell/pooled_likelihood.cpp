@@ -101,18 +101,4 @@ void PooledLikelihood::buildNextLevel(const Level& below, int h_below, Level& ou
               });
 }
 
-std::uint32_t PooledLikelihood::bound(std::int64_t x, std::int64_t y, int h) const {
-  h = std::max(h, first_);
-  const std::int64_t s = std::int64_t{1} << h;
-  if (x + s <= 0 || y + s <= 0 || x >= width_ || y >= height_) return outside_;
-  // The window's part on the grid starts at the clamped corner and ends no later than the
-  // clamped corner's own window: that window's bound covers it.
-  const bool clipped = x < 0 || y < 0 || x + s > width_ || y + s > height_;
-  const std::int64_t cx = std::max<std::int64_t>(x, 0);
-  const std::int64_t cy = std::max<std::int64_t>(y, 0);
-  const std::uint8_t inside =
-      levels_[static_cast<std::size_t>(h - first_)][static_cast<std::size_t>(cy * width_ + cx)];
-  return clipped ? std::max(inside, outside_) : inside;
-}
-
 }  // namespace bioloc::posecell

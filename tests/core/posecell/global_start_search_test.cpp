@@ -299,12 +299,12 @@ TEST_P(GlobalStartOnRandomWorlds, KeepsExactlyWhatScoringEveryFreeCellKeeps) {
       // The exhaustive best cell is among them.
       EXPECT_TRUE(std::any_of(kept.begin(), kept.end(),
                               [&](const ScoredCell& c) { return c.score == all.best; }));
-      // Where endpoints off the map score 0.3 (seed % 3 == 0) the blocks of 8 x 8 cells,
-      // scored whole once their bound passes, cover every free cell at the lower ratios.
-      const bool distinctive = ratio >= 0.9 || (ratio >= 0.25 && seed % 3 != 0);
+      // These worlds are 3 x 3 blocks of 16 x 16 cells per layer, and a block whose bound
+      // passes is scored whole: only a threshold close to the best rules blocks out.
+      const bool distinctive = ratio >= 0.9;
       if (distinctive && max_cells == 0) {
         EXPECT_LT(search.stats().scored, all.free_cells.size())
-            << "seed " << seed << ": the search scored every free cell";
+            << "seed " << seed << " ratio " << ratio << ": the search scored every free cell";
       }
     }
   }

@@ -35,8 +35,8 @@ struct GlobalStartStats {
 /// Blocks of 2^k x 2^k cells of one theta layer (k = kDenseLevel .. kTopLevel) are bounded
 /// by ObservationModel::blockBound() on max-pooled likelihood grids and expanded best bound
 /// first, in batches scored in parallel; a block of kDenseLevel is expanded by scoring all
-/// its cells (ObservationModel::blockScores(): a row of cells per vector load), which costs
-/// less than bounding the two levels below it and scoring the survivors one by one (the batches
+/// its cells (ObservationModel::blockScores(): a row of 8 cells per vector load), which costs
+/// less than bounding the levels below it and scoring the survivors one by one (the batches
 /// depend on bounds only, so the result is the same for any thread count). A cell is kept when its
 /// exact score s (cellScore()) is positive and s >= max(ratio * s_best, s_N), s_N the max_cells-th
 /// best score (0: no such limit); a block whose bound is below that threshold holds no kept cell,
@@ -46,9 +46,10 @@ class GlobalStartSearch {
  public:
   /// @brief Blocks of the coarsest level are 2^kTopLevel cells on a side.
   static constexpr int kTopLevel = 5;
-  /// @brief Blocks of 2^kDenseLevel cells on a side (one brick's x-y footprint) are
-  /// scored cell by cell rather than bounded further.
-  static constexpr int kDenseLevel = 3;
+  /// @brief Blocks of 2^kDenseLevel cells on a side (2 x 2 bricks' x-y footprints) are
+  /// scored cell by cell rather than bounded further. On the campus's first scan (2.3 M
+  /// cells kept) level 4 costs 0.55 of level 3's CPU time and level 5 0.95 (docs/POSECELL.md).
+  static constexpr int kDenseLevel = 4;
 
   GlobalStartSearch() = default;
   /// @brief Pools `grid` (the grid `model` reads) deep enough for the coarsest blocks.

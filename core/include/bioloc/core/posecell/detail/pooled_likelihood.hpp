@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -31,7 +32,20 @@ class PooledLikelihood {
   /// @brief Quanta bounding the grid over [x, x + 2^h) x [y, y + 2^h), grid cells (any
   /// integers, on or off the grid), for h <= levels(); below the first level kept, that
   /// level's larger window bounds it.
-  [[nodiscard]] std::uint32_t bound(std::int64_t x, std::int64_t y, int h) const;
+  /// Inline: the search calls it once per beam and block, tens of millions of times.
+  [[nodiscard]] std::uint32_t bound(std::int64_t x, std::int64_t y, int h) const {
+    h = std::max(h, first_);
+    const std::int64_t s = std::int64_t{1} << h;
+    if (x + s <= 0 || y + s <= 0 || x >= width_ || y >= height_) return outside_;
+    // The window's part on the grid starts at the clamped corner and ends no later than the
+    // clamped corner's own window: that window's bound covers it.
+    const bool clipped = x < 0 || y < 0 || x + s > width_ || y + s > height_;
+    const std::int64_t cx = std::max<std::int64_t>(x, 0);
+    const std::int64_t cy = std::max<std::int64_t>(y, 0);
+    const std::uint8_t inside =
+        levels_[static_cast<std::size_t>(h - first_)][static_cast<std::size_t>(cy * width_ + cx)];
+    return clipped ? std::max(inside, outside_) : inside;
+  }
   /// @brief The smallest whole number of quanta at or above a likelihood value.
   [[nodiscard]] std::uint8_t quantize(float value) const;
 
