@@ -175,25 +175,45 @@ void GlobalStartSearch::seedTopLevel(const ObservationModel& model) {
   std::make_heap(heap_.begin(), heap_.end(), lowerPriority);
 }
 
+void GlobalStartSearch::scoreDenseBlock(const ObservationModel& model, const Node& block, double t,
+                                        std::size_t first, DenseBlock& out) {
+  // Brick by brick (each a footprint of kBrickEdge x kBrickEdge cells), those on the network
+  // only; then the free cells, in brick and row order, and those that pass t.
+  float scores[kBrickFootprint];
+  out = DenseBlock{};
+  out.first = first;
+  ScoredCell* leaves = dense_leaves_.data() + first;
+  for (int b = 0; b < kDenseBricks * kDenseBricks; ++b) {
+    const int ix0 = static_cast<int>(block.bx) * kDenseSide + (b % kDenseBricks) * kBrickEdge;
+    const int iy0 = static_cast<int>(block.by) * kDenseSide + (b / kDenseBricks) * kBrickEdge;
+    if (ix0 >= cells_.nx || iy0 >= cells_.ny) continue;
+    model.blockScores(ix0, iy0, block.itheta, scores);
+    for (int ly = 0; ly < kBrickEdge; ++ly) {
+      for (int lx = 0; lx < kBrickEdge; ++lx) {
+        if (!blockFree(0, ix0 + lx, iy0 + ly)) continue;
+        const float score = scores[ly * kBrickEdge + lx];
+        ++out.scored;
+        out.best = std::max(out.best, score);
+        if (score > 0.0f && static_cast<double>(score) >= t) {
+          leaves[out.kept++] = ScoredCell{score, ix0 + lx, iy0 + ly, block.itheta};
+        }
+      }
+    }
+  }
+}
+
 void GlobalStartSearch::expandBatch(const ObservationModel& model) {
+  // The threshold of the merge that follows (nothing changes it in between): the dense
+  // blocks filter their cells here, in parallel.
+  const double t = threshold();
   children_.assign(batch_.size() * kChildren, Child{});
-  block_scores_.resize(batch_.size() * kDenseCells);
+  dense_.assign(batch_.size(), DenseBlock{});
+  dense_leaves_.resize(batch_.size() * kDenseCells);
   parallelFor(batch_.size(), kBatchGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t j = begin; j != end; ++j) {
       const Node& parent = batch_[j];
       if (parent.level == kDenseLevel) {
-        // Brick by brick (each a footprint of kBrickEdge x kBrickEdge cells), those on the
-        // network only.
-        for (int b = 0; b < kDenseBricks * kDenseBricks; ++b) {
-          const int ix0 =
-              static_cast<int>(parent.bx) * kDenseSide + (b % kDenseBricks) * kBrickEdge;
-          const int iy0 =
-              static_cast<int>(parent.by) * kDenseSide + (b / kDenseBricks) * kBrickEdge;
-          if (ix0 >= cells_.nx || iy0 >= cells_.ny) continue;
-          model.blockScores(ix0, iy0, parent.itheta,
-                            block_scores_.data() + j * kDenseCells +
-                                static_cast<std::size_t>(b) * kBrickFootprint);
-        }
+        scoreDenseBlock(model, parent, t, j * kDenseCells, dense_[j]);
         continue;
       }
       const int level = parent.level - 1;
@@ -230,19 +250,11 @@ void GlobalStartSearch::mergeBatch() {
   for (std::size_t j = 0; j < batch_.size(); ++j) {
     const Node& parent = batch_[j];
     if (parent.level == kDenseLevel) {
-      for (int b = 0; b < kDenseBricks * kDenseBricks; ++b) {
-        const float* scores =
-            block_scores_.data() + j * kDenseCells + static_cast<std::size_t>(b) * kBrickFootprint;
-        const int ix0 = static_cast<int>(parent.bx) * kDenseSide + (b % kDenseBricks) * kBrickEdge;
-        const int iy0 = static_cast<int>(parent.by) * kDenseSide + (b / kDenseBricks) * kBrickEdge;
-        for (int ly = 0; ly < kBrickEdge; ++ly) {
-          for (int lx = 0; lx < kBrickEdge; ++lx) {
-            // blockFree() is false off the network, whose bricks were not scored.
-            if (!blockFree(0, ix0 + lx, iy0 + ly)) continue;
-            mergeCell(scores[ly * kBrickEdge + lx], ix0 + lx, iy0 + ly, parent.itheta, t);
-          }
-        }
-      }
+      const DenseBlock& d = dense_[j];
+      stats_.scored += d.scored;
+      best_ = std::max(best_, d.best);
+      const auto from = dense_leaves_.begin() + static_cast<std::ptrdiff_t>(d.first);
+      leaves_.insert(leaves_.end(), from, from + static_cast<std::ptrdiff_t>(d.kept));
       continue;
     }
     for (int k = 0; k < kChildren; ++k) {

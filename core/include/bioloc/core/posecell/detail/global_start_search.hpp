@@ -81,6 +81,14 @@ class GlobalStartSearch {
     Node node;
     bool valid = false;
   };
+  // A batch block of kDenseLevel, scored: its free cells, their best score, and those
+  // that passed the threshold (dense_leaves_[first, first + kept)).
+  struct DenseBlock {
+    std::size_t first = 0;
+    std::size_t kept = 0;
+    std::size_t scored = 0;
+    float best = 0.0f;
+  };
   // Max-heap order: the larger bound first; ties go deeper first, then by position, so
   // that the order is total and the search the same on every run.
   static bool lowerPriority(const Node& a, const Node& b);
@@ -89,6 +97,9 @@ class GlobalStartSearch {
                                std::uint32_t by, int itheta) const;
   void seedTopLevel(const ObservationModel& model);
   void expandBatch(const ObservationModel& model);
+  // Scores the cells of `block` (of kDenseLevel) into dense_leaves_ from `first`.
+  void scoreDenseBlock(const ObservationModel& model, const Node& block, double t,
+                       std::size_t first, DenseBlock& out);
   void mergeBatch();
   void mergeCell(float score, int ix, int iy, int itheta, double t);
   [[nodiscard]] double threshold() const;
@@ -108,7 +119,8 @@ class GlobalStartSearch {
   std::vector<std::uint64_t> top_sums_;  // the coarsest level's bounds, row by row
   std::vector<Node> batch_;
   std::vector<Child> children_;
-  std::vector<float> block_scores_;  // per batch block of kDenseLevel: its cells' scores
+  std::vector<DenseBlock> dense_;
+  std::vector<ScoredCell> dense_leaves_;
   std::vector<ScoredCell> leaves_;
   float best_ = 0.0f;
   float cap_score_ = 0.0f;  // the max_cells-th best score once that many were found
