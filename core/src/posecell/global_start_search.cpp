@@ -27,6 +27,7 @@ constexpr std::size_t kBrickFootprint = static_cast<std::size_t>(kBrickEdge) * k
 static_assert(kDenseBricks >= 1 && kDenseBricks * kBrickEdge == kDenseSide,
               "blockScores() scores whole brick footprints");
 static_assert(GlobalStartSearch::kDenseLevel <= GlobalStartSearch::kTopLevel);
+static_assert(GlobalStartSearch::kDenseLevel >= 1, "no block is split into single cells");
 
 }  // namespace
 
@@ -127,7 +128,8 @@ bool GlobalStartSearch::run(ObservationModel& model, const LaserScan& scan, std:
     kept.resize(max_cells);
   }
   // Cells are distinct, so the order is total: the same result for any thread count (a
-  // scan that is not distinctive keeps millions, whose serial sort cost a tenth of the search).
+  // scan that is not distinctive keeps millions: the campus's first, 2.3 M, whose serial sort
+  // was 5 % of its update).
   tbb::parallel_sort(kept.begin(), kept.end(), [](const ScoredCell& a, const ScoredCell& b) {
     if (a.itheta != b.itheta) return a.itheta < b.itheta;
     if (a.iy != b.iy) return a.iy < b.iy;
@@ -224,25 +226,12 @@ void GlobalStartSearch::expandBatch(const ObservationModel& model) {
         Child& out = children_[j * kChildren + static_cast<std::size_t>(c)];
         out.valid = true;
         out.node = Node{0.0, bx, by, parent.itheta, static_cast<std::uint8_t>(level)};
-        if (level == 0) {
-          // The exact score, stored in the bound's place.
-          out.node.bound =
-              model.cellScore(static_cast<int>(bx), static_cast<int>(by), parent.itheta);
-        } else {
-          // The parent's bound holds for the child's cells too.
-          out.node.bound = std::min(parent.bound, boundOf(model, level, bx, by, parent.itheta));
-        }
+        // The parent's bound holds for the child's cells too (children are blocks of
+        // kDenseLevel or above: a block of kDenseLevel is scored, never split).
+        out.node.bound = std::min(parent.bound, boundOf(model, level, bx, by, parent.itheta));
       }
     }
   });
-}
-
-void GlobalStartSearch::mergeCell(float score, int ix, int iy, int itheta, double t) {
-  ++stats_.scored;
-  best_ = std::max(best_, score);
-  if (score > 0.0f && static_cast<double>(score) >= t) {
-    leaves_.push_back(ScoredCell{score, ix, iy, itheta});
-  }
 }
 
 void GlobalStartSearch::mergeBatch() {
@@ -261,11 +250,6 @@ void GlobalStartSearch::mergeBatch() {
       const Child& c = children_[j * kChildren + static_cast<std::size_t>(k)];
       if (!c.valid) continue;
       const Node& n = c.node;
-      if (n.level == 0) {
-        mergeCell(static_cast<float>(n.bound), static_cast<int>(n.bx), static_cast<int>(n.by),
-                  static_cast<int>(n.itheta), t);
-        continue;
-      }
       ++stats_.bounded;
       if (n.bound >= t && n.bound > 0.0) {
         heap_.push_back(n);

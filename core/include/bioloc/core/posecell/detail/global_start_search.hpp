@@ -101,7 +101,6 @@ class GlobalStartSearch {
   void scoreDenseBlock(const ObservationModel& model, const Node& block, double t,
                        std::size_t first, DenseBlock& out);
   void mergeBatch();
-  void mergeCell(float score, int ix, int iy, int itheta, double t);
   [[nodiscard]] double threshold() const;
   void capLeaves(std::size_t max_cells);
 
