@@ -48,7 +48,8 @@ class GlobalStartSearch {
   static constexpr int kTopLevel = 5;
   /// @brief Blocks of 2^kDenseLevel cells on a side (2 x 2 bricks' x-y footprints) are
   /// scored cell by cell rather than bounded further. On the campus's first scan (2.3 M
-  /// cells kept) level 4 costs 0.55 of level 3's CPU time and level 5 0.95 (docs/POSECELL.md).
+  /// cells kept) levels 3 and 4 cost the same within the noise and 5 more; 4 needs one
+  /// pooled level fewer (docs/PERFORMANCE.md, "The bundled campus case").
   static constexpr int kDenseLevel = 4;
 
   GlobalStartSearch() = default;
