@@ -34,8 +34,8 @@ struct PoseCellSetup {
   /// resolutions wide (σ = max(field.sigma, this × resolution); 0: no minimum). A wall lies
   /// anywhere in its map cell and an endpoint is read at its map cell, so a perfect beam is
   /// off by up to about one resolution: a field as narrow as that (0.1 m on a 0.1 m map)
-  /// gives the true pose 0.80 of a perfect fit on the bundled campus's first scan, where a
-  /// wrong place 38 m away scores more, and the global start never converges. Two
+  /// gives the true pose 0.80 of a perfect fit on the bundled campus's first scans, where
+  /// wrong places 38-76 m away score 0.84-0.85, and the global start never converges. Two
   /// resolutions give the true pose 0.94 (docs/POSECELL.md). On the 0.05 m maps the default
   /// field (0.1 m) is already two resolutions wide: nothing changes there.
   double observation_field_min_resolutions = 2.0;
