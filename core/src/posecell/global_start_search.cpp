@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <tbb/parallel_sort.h>
+
 #include "bioloc/core/detail/parallel_loops.hpp"
 
 namespace bioloc::posecell {
@@ -17,14 +19,23 @@ constexpr std::size_t kTopGrain = 64;
 constexpr std::size_t kBatchGrain = 8;
 // Children of a block: 2 x 2 blocks of the level below, same theta layer.
 constexpr int kChildren = 4;
+// A block of kDenseLevel: its side in cells and in bricks, its cells.
+constexpr int kDenseSide = 1 << GlobalStartSearch::kDenseLevel;
+constexpr int kDenseBricks = kDenseSide / kBrickEdge;
+constexpr std::size_t kDenseCells = static_cast<std::size_t>(kDenseSide) * kDenseSide;
+constexpr std::size_t kBrickFootprint = static_cast<std::size_t>(kBrickEdge) * kBrickEdge;
+static_assert(kDenseBricks >= 1 && kDenseBricks * kBrickEdge == kDenseSide,
+              "blockScores() scores whole brick footprints");
+static_assert(GlobalStartSearch::kDenseLevel <= GlobalStartSearch::kTopLevel);
+static_assert(GlobalStartSearch::kDenseLevel >= 1, "no block is split into single cells");
 
 }  // namespace
 
 GlobalStartSearch::GlobalStartSearch(const LikelihoodGrid& grid, const ObservationModel& model,
                                      const PoseCellGeometry& cells)
     : cells_(cells),
-      // From the window of the finest blocks (2 x 2 cells) to that of the coarsest.
-      pooled_(grid, std::max(1, ceilLog2(model.readSpan(2))),
+      // From the window of the finest blocks bounded (kDenseLevel) to that of the coarsest.
+      pooled_(grid, std::max(1, ceilLog2(model.readSpan(1 << kDenseLevel))),
               std::max(1, ceilLog2(model.readSpan(1 << kTopLevel)))),
       top_level_(kTopLevel) {}
 
@@ -116,7 +127,10 @@ bool GlobalStartSearch::run(ObservationModel& model, const LaserScan& scan, std:
     });
     kept.resize(max_cells);
   }
-  std::sort(kept.begin(), kept.end(), [](const ScoredCell& a, const ScoredCell& b) {
+  // Cells are distinct, so the order is total: the same result for any thread count (a
+  // scan that is not distinctive keeps millions: the campus's first, 2.3 M, whose serial sort
+  // was 5 % of its update).
+  tbb::parallel_sort(kept.begin(), kept.end(), [](const ScoredCell& a, const ScoredCell& b) {
     if (a.itheta != b.itheta) return a.itheta < b.itheta;
     if (a.iy != b.iy) return a.iy < b.iy;
     return a.ix < b.ix;
@@ -163,11 +177,47 @@ void GlobalStartSearch::seedTopLevel(const ObservationModel& model) {
   std::make_heap(heap_.begin(), heap_.end(), lowerPriority);
 }
 
+void GlobalStartSearch::scoreDenseBlock(const ObservationModel& model, const Node& block, double t,
+                                        std::size_t first, DenseBlock& out) {
+  // Brick by brick (each a footprint of kBrickEdge x kBrickEdge cells), those on the network
+  // only; then the free cells, in brick and row order, and those that pass t.
+  float scores[kBrickFootprint];
+  out = DenseBlock{};
+  out.first = first;
+  ScoredCell* leaves = dense_leaves_.data() + first;
+  for (int b = 0; b < kDenseBricks * kDenseBricks; ++b) {
+    const int ix0 = static_cast<int>(block.bx) * kDenseSide + (b % kDenseBricks) * kBrickEdge;
+    const int iy0 = static_cast<int>(block.by) * kDenseSide + (b / kDenseBricks) * kBrickEdge;
+    if (ix0 >= cells_.nx || iy0 >= cells_.ny) continue;
+    model.blockScores(ix0, iy0, block.itheta, scores);
+    for (int ly = 0; ly < kBrickEdge; ++ly) {
+      for (int lx = 0; lx < kBrickEdge; ++lx) {
+        if (!blockFree(0, ix0 + lx, iy0 + ly)) continue;
+        const float score = scores[ly * kBrickEdge + lx];
+        ++out.scored;
+        out.best = std::max(out.best, score);
+        if (score > 0.0f && static_cast<double>(score) >= t) {
+          leaves[out.kept++] = ScoredCell{score, ix0 + lx, iy0 + ly, block.itheta};
+        }
+      }
+    }
+  }
+}
+
 void GlobalStartSearch::expandBatch(const ObservationModel& model) {
+  // The threshold of the merge that follows (nothing changes it in between): the dense
+  // blocks filter their cells here, in parallel.
+  const double t = threshold();
   children_.assign(batch_.size() * kChildren, Child{});
+  dense_.assign(batch_.size(), DenseBlock{});
+  dense_leaves_.resize(batch_.size() * kDenseCells);
   parallelFor(batch_.size(), kBatchGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t j = begin; j != end; ++j) {
       const Node& parent = batch_[j];
+      if (parent.level == kDenseLevel) {
+        scoreDenseBlock(model, parent, t, j * kDenseCells, dense_[j]);
+        continue;
+      }
       const int level = parent.level - 1;
       for (int c = 0; c < kChildren; ++c) {
         const std::uint32_t bx = parent.bx * 2 + static_cast<std::uint32_t>(c & 1);
@@ -176,14 +226,9 @@ void GlobalStartSearch::expandBatch(const ObservationModel& model) {
         Child& out = children_[j * kChildren + static_cast<std::size_t>(c)];
         out.valid = true;
         out.node = Node{0.0, bx, by, parent.itheta, static_cast<std::uint8_t>(level)};
-        if (level == 0) {
-          // The exact score, stored in the bound's place.
-          out.node.bound =
-              model.cellScore(static_cast<int>(bx), static_cast<int>(by), parent.itheta);
-        } else {
-          // The parent's bound holds for the child's cells too.
-          out.node.bound = std::min(parent.bound, boundOf(model, level, bx, by, parent.itheta));
-        }
+        // The parent's bound holds for the child's cells too (children are blocks of
+        // kDenseLevel or above: a block of kDenseLevel is scored, never split).
+        out.node.bound = std::min(parent.bound, boundOf(model, level, bx, by, parent.itheta));
       }
     }
   });
@@ -191,23 +236,25 @@ void GlobalStartSearch::expandBatch(const ObservationModel& model) {
 
 void GlobalStartSearch::mergeBatch() {
   const double t = threshold();
-  for (const Child& c : children_) {
-    if (!c.valid) continue;
-    const Node& n = c.node;
-    if (n.level == 0) {
-      ++stats_.scored;
-      const auto score = static_cast<float>(n.bound);
-      best_ = std::max(best_, score);
-      if (score > 0.0f && n.bound >= t) {
-        leaves_.push_back(ScoredCell{score, static_cast<int>(n.bx), static_cast<int>(n.by),
-                                     static_cast<int>(n.itheta)});
-      }
+  for (std::size_t j = 0; j < batch_.size(); ++j) {
+    const Node& parent = batch_[j];
+    if (parent.level == kDenseLevel) {
+      const DenseBlock& d = dense_[j];
+      stats_.scored += d.scored;
+      best_ = std::max(best_, d.best);
+      const auto from = dense_leaves_.begin() + static_cast<std::ptrdiff_t>(d.first);
+      leaves_.insert(leaves_.end(), from, from + static_cast<std::ptrdiff_t>(d.kept));
       continue;
     }
-    ++stats_.bounded;
-    if (n.bound >= t && n.bound > 0.0) {
-      heap_.push_back(n);
-      std::push_heap(heap_.begin(), heap_.end(), lowerPriority);
+    for (int k = 0; k < kChildren; ++k) {
+      const Child& c = children_[j * kChildren + static_cast<std::size_t>(k)];
+      if (!c.valid) continue;
+      const Node& n = c.node;
+      ++stats_.bounded;
+      if (n.bound >= t && n.bound > 0.0) {
+        heap_.push_back(n);
+        std::push_heap(heap_.begin(), heap_.end(), lowerPriority);
+      }
     }
   }
 }

@@ -32,18 +32,25 @@ struct GlobalStartStats {
 /// @brief Which cells of a uniform belief over the free cells deserve activity after the
 /// first scan, found coarse to fine instead of by scoring every free cell.
 ///
-/// Blocks of 2^k x 2^k cells of one theta layer (k = 0 .. kTopLevel) are bounded by
-/// ObservationModel::blockBound() on max-pooled likelihood grids and expanded best bound
-/// first, in batches scored in parallel (the batches depend on bounds only, so the result is
-/// the same for any thread count). A cell is kept when its exact score s (cellScore())
-/// is positive and s >= max(ratio * s_best, s_N), s_N the max_cells-th best score (0: no
-/// such limit); a block whose bound is below that threshold holds no kept cell, so the kept
-/// set is exactly what scoring every free cell would keep. Of more than max_cells kept
+/// Blocks of 2^k x 2^k cells of one theta layer (k = kDenseLevel .. kTopLevel) are bounded
+/// by ObservationModel::blockBound() on max-pooled likelihood grids and expanded best bound
+/// first, in batches scored in parallel; a block of kDenseLevel is expanded by scoring all
+/// its cells (ObservationModel::blockScores(): a row of 8 cells per vector load), which costs
+/// less than bounding the levels below it and scoring the survivors one by one (the batches
+/// depend on bounds only, so the result is the same for any thread count). A cell is kept when its
+/// exact score s (cellScore()) is positive and s >= max(ratio * s_best, s_N), s_N the max_cells-th
+/// best score (0: no such limit); a block whose bound is below that threshold holds no kept cell,
+/// so the kept set is exactly what scoring every free cell would keep. Of more than max_cells kept
 /// cells (ties at s_N), the first in (score descending, theta, y, x) order stay.
 class GlobalStartSearch {
  public:
   /// @brief Blocks of the coarsest level are 2^kTopLevel cells on a side.
   static constexpr int kTopLevel = 5;
+  /// @brief Blocks of 2^kDenseLevel cells on a side (2 x 2 bricks' x-y footprints) are
+  /// scored cell by cell rather than bounded further. On the campus's first scan (2.3 M
+  /// cells kept) levels 3 and 4 cost the same within the noise and 5 more; 4 needs one
+  /// pooled level fewer (docs/PERFORMANCE.md, "The bundled campus case").
+  static constexpr int kDenseLevel = 4;
 
   GlobalStartSearch() = default;
   /// @brief Pools `grid` (the grid `model` reads) deep enough for the coarsest blocks.
@@ -75,6 +82,14 @@ class GlobalStartSearch {
     Node node;
     bool valid = false;
   };
+  // A batch block of kDenseLevel, scored: its free cells, their best score, and those
+  // that passed the threshold (dense_leaves_[first, first + kept)).
+  struct DenseBlock {
+    std::size_t first = 0;
+    std::size_t kept = 0;
+    std::size_t scored = 0;
+    float best = 0.0f;
+  };
   // Max-heap order: the larger bound first; ties go deeper first, then by position, so
   // that the order is total and the search the same on every run.
   static bool lowerPriority(const Node& a, const Node& b);
@@ -83,6 +98,9 @@ class GlobalStartSearch {
                                std::uint32_t by, int itheta) const;
   void seedTopLevel(const ObservationModel& model);
   void expandBatch(const ObservationModel& model);
+  // Scores the cells of `block` (of kDenseLevel) into dense_leaves_ from `first`.
+  void scoreDenseBlock(const ObservationModel& model, const Node& block, double t,
+                       std::size_t first, DenseBlock& out);
   void mergeBatch();
   [[nodiscard]] double threshold() const;
   void capLeaves(std::size_t max_cells);
@@ -101,6 +119,8 @@ class GlobalStartSearch {
   std::vector<std::uint64_t> top_sums_;  // the coarsest level's bounds, row by row
   std::vector<Node> batch_;
   std::vector<Child> children_;
+  std::vector<DenseBlock> dense_;
+  std::vector<ScoredCell> dense_leaves_;
   std::vector<ScoredCell> leaves_;
   float best_ = 0.0f;
   float cap_score_ = 0.0f;  // the max_cells-th best score once that many were found
