@@ -81,11 +81,16 @@ def journal_lines(path):
         return 0
 
 
-def wait_for(predicate, timeout=90.0, what="condition"):
+def wait_for(predicate, timeout=90.0, what="condition", proc=None):
+    """Wait until predicate() holds; fail at once, with its output, if `proc` ends first."""
     end = time.monotonic() + timeout
     while time.monotonic() < end:
         if predicate():
             return
+        if proc is not None and proc.poll() is not None:
+            out, err = proc.communicate()
+            raise AssertionError(f"the study ended (exit {proc.returncode}) before {what}: "
+                                 f"{out[-1000:]} {err[-3000:]}")
         time.sleep(0.02)
     raise AssertionError(f"timed out waiting for {what}")
 
@@ -160,7 +165,7 @@ def test_resume_after_the_client_is_killed_and_a_worker_killed_mid_run(study_spe
                      "--start-method", "spawn", wait=False)
     journal = out / "runs.jsonl"
     try:
-        wait_for(lambda: journal_lines(journal) >= 3, what="three finished runs")
+        wait_for(lambda: journal_lines(journal) >= 3, what="three finished runs", proc=proc)
         children = psutil.Process(proc.pid).children(recursive=True)
         os.kill(proc.pid, signal.SIGKILL)
         proc.wait(timeout=10)
@@ -178,7 +183,7 @@ def test_resume_after_the_client_is_killed_and_a_worker_killed_mid_run(study_spe
                      wait=False)
     killed = None
     try:
-        wait_for(lambda: journal_lines(journal) > done, what="a resumed run")
+        wait_for(lambda: journal_lines(journal) > done, what="a resumed run", proc=proc)
         # The default start method forks the single-threaded client: its workers carry
         # the client's own command line (spawned ones would run spawn_main).
         client = psutil.Process(proc.pid)
