@@ -111,6 +111,9 @@ void forEachMclField(MclParams& p, Visit&& visit) {
   visit("likelihood_max_dist", p.likelihood_max_dist);
   visit("max_beams", p.max_beams);
   visit("sensor_model", p.sensor_model);
+  visit("global_particles", p.global_particles);
+  visit("global_tempering_ess", p.global_tempering_ess);
+  visit("global_settle_updates", p.global_settle_updates);
   visit("resample_interval", p.resample_interval);
   visit("recovery_alpha_slow", p.recovery_alpha_slow);
   visit("recovery_alpha_fast", p.recovery_alpha_fast);

@@ -27,6 +27,12 @@ constexpr std::size_t kGrain = 256;
 // every prefix of the KLD size pass spread evenly over the cumulative weights.
 constexpr double kGoldenFraction = 0.6180339887498949;
 
+// Bisection steps for the tempering exponent: 2^-30 of the unit interval.
+constexpr int kTemperingBisections = 30;
+
+// A global start has settled once one cluster holds this share of the weight.
+constexpr double kSettledShare = 0.95;
+
 template <typename Body>
 void forEachParticle(std::size_t n, const Body& body) {
   parallelFor(n, kGrain, [&](std::size_t begin, std::size_t end) {
@@ -50,6 +56,11 @@ double logMix(double x, double y, double a) {
 
 bool finitePose(const Pose2D& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta);
+}
+
+// The most particles the filter ever holds: a global start may hold more than KLD's bound.
+std::size_t particleCapacity(const MclParams& params) {
+  return std::max(params.max_particles, params.global_particles);
 }
 
 const MclParams& validated(const MclParams& params) {
@@ -87,11 +98,12 @@ MclLocalizer::MclLocalizer(SharedLikelihoodGrid field, const Grid2D<std::uint8_t
               {params.z_hit, params.z_rand, params.max_beams, params.sensor_model}),
       free_space_(free_mask),
       map_geometry_(field->geometry()),
-      clusterer_(params.max_particles) {
-  const std::size_t n = params_.max_particles;
+      clusterer_(particleCapacity(params)) {
+  const std::size_t n = particleCapacity(params_);
   poses_.reserve(n);
   next_poses_.reserve(n);
   log_weights_.reserve(n);
+  scan_log_likelihood_.reserve(n);
   weights_.reserve(n);
   cumulative_.reserve(n);
   guide_.reserve(n);
@@ -102,12 +114,17 @@ MclLocalizer::MclLocalizer(SharedLikelihoodGrid field, const Grid2D<std::uint8_t
 
 void MclLocalizer::initializeGlobal() {
   const mcl::StreamDraws draws = rng_.stream(epoch_++, RngStream::InitPose);
-  poses_.resize(params_.max_particles);
+  poses_.resize(globalStartSize());
   forEachParticle(poses_.size(), [&](std::size_t i) {
     const mcl::IndexDraws d = draws.at(i);
     poses_[i] = free_space_.sample(d.uniform(0), d.uniform(1), d.uniform(2), d.uniform(3));
   });
   startNewBelief();
+  settling_ = true;
+}
+
+std::size_t MclLocalizer::globalStartSize() const {
+  return params_.global_particles > 0 ? params_.global_particles : params_.max_particles;
 }
 
 void MclLocalizer::initializeGaussian(const Pose2D& mean, double sigma_xy, double sigma_theta) {
@@ -121,6 +138,7 @@ void MclLocalizer::initializeGaussian(const Pose2D& mean, double sigma_xy, doubl
                  normalizeAngle(mean.theta + sigma_theta * d.normal(1))};
   });
   startNewBelief();
+  settling_ = false;
   // Nothing to track when the whole Gaussian lies off the map: start globally instead.
   if (!anyParticleOnTheMap()) initializeGlobal();
 }
@@ -141,6 +159,8 @@ void MclLocalizer::startNewBelief() {
   resetRecoveryAverages();
   last_recovery_probability_ = 0.0;
   weighings_since_resample_ = 0;
+  settled_updates_ = 0;
+  last_tempering_ = 1.0;
   estimate_stale_ = true;
 }
 
@@ -159,6 +179,7 @@ PoseEstimate MclLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
   if (weigh(scan) && ++weighings_since_resample_ >= params_.resample_interval) {
     resample();
   }
+  if (settling_) trackSettling();
   return estimate();
 }
 
@@ -187,7 +208,7 @@ void MclLocalizer::predict(const Pose2D& motion) {
   };
   // Growing needs uniform weights (every particle an equal parent): right after a
   // resampling or an initialisation.
-  const bool grow = params_.kld_predicted && weighings_since_resample_ == 0;
+  const bool grow = params_.kld_predicted && weighings_since_resample_ == 0 && !settling_;
   if (grow) next_poses_.assign(poses_.begin(), poses_.end());
   forEachParticle(poses_.size(), [&](std::size_t i) { poses_[i] = sample(poses_[i], i); });
   if (grow) growToPredictedBound(sample);
@@ -227,7 +248,15 @@ bool MclLocalizer::weigh(const LaserScan& scan) {
     return false;
   }
   const std::size_t n = poses_.size();
-  forEachParticle(n, [&](std::size_t i) { log_weights_[i] += sensor_.logLikelihood(poses_[i]); });
+  scan_log_likelihood_.resize(n);
+  forEachParticle(
+      n, [&](std::size_t i) { scan_log_likelihood_[i] = sensor_.logLikelihood(poses_[i]); });
+  last_tempering_ = temperingExponent();
+  const double beta = last_tempering_;
+  // Before the weights change: the prior-weighted mean of the untempered likelihood, the
+  // quantity Augmented MCL averages (a tempered one would change scale with β).
+  const double log_mean_likelihood = beta == 1.0 ? 0.0 : logMeanLikelihood();
+  for (std::size_t i = 0; i < n; ++i) log_weights_[i] += beta * scan_log_likelihood_[i];
   estimate_stale_ = true;
 
   const double max_log = *std::max_element(log_weights_.begin(), log_weights_.end());
@@ -247,7 +276,7 @@ bool MclLocalizer::weigh(const LaserScan& scan) {
     weights_[i] = std::exp(log_weights_[i]);
   }
   // The prior weights summed to one, so the total is the prior-weighted mean likelihood.
-  updateRecoveryAverages(log_total);
+  updateRecoveryAverages(beta == 1.0 ? log_total : log_mean_likelihood);
   return true;
 }
 
@@ -296,10 +325,14 @@ std::size_t MclLocalizer::kldResampleSize(double recovery_probability, std::uint
   const mcl::StreamDraws coins = rng_.stream(e, RngStream::RecoveryCoin);
   const mcl::StreamDraws random_poses = rng_.stream(e, RngStream::RecoveryPose);
   const double u0 = rng_.stream(e, RngStream::ResampleSize).at(0).uniform(0);
+  // A settling global start keeps its size; KLD sizes the set once it has settled.
+  const bool keep_size = settling_ && params_.global_particles > 0;
+  const std::size_t min_size = keep_size ? params_.global_particles : params_.min_particles;
+  const std::size_t max_size = keep_size ? params_.global_particles : params_.max_particles;
   std::size_t bins_at_bound = 0;  // the bound only changes when the bin count does
-  std::size_t bound = params_.max_particles;
+  std::size_t bound = max_size;
   std::size_t n = 0;
-  while (n < params_.max_particles) {
+  while (n < max_size) {
     const std::size_t j = n;
     Pose2D pose;
     if (recovery_probability > 0.0 && coins.at(j).uniform(0) < recovery_probability) {
@@ -315,14 +348,67 @@ std::size_t MclLocalizer::kldResampleSize(double recovery_probability, std::uint
     ++n;
     if (kld_bins_.size() != bins_at_bound) {
       bins_at_bound = kld_bins_.size();
-      bound = mcl::kldSampleBound(bins_at_bound, params_.kld_err, params_.kld_z,
-                                  params_.min_particles, params_.max_particles);
+      bound =
+          mcl::kldSampleBound(bins_at_bound, params_.kld_err, params_.kld_z, min_size, max_size);
     }
     if (n > bound) {
       break;
     }
   }
   return n;
+}
+
+namespace {
+
+// Effective sample share of the weights exp(lw_i + β ℓ_i), 1/n·(Σv)²/Σv², in logs.
+double effectiveShare(std::span<const double> log_prior, std::span<const double> log_lik,
+                      double beta) {
+  const std::size_t n = log_prior.size();
+  double m = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) m = std::max(m, log_prior[i] + beta * log_lik[i]);
+  if (!std::isfinite(m)) return 0.0;
+  double sum = 0.0;
+  double sum_sq = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v = std::exp(log_prior[i] + beta * log_lik[i] - m);
+    sum += v;
+    sum_sq += v * v;
+  }
+  return sum * sum / sum_sq / static_cast<double>(n);
+}
+
+}  // namespace
+
+double MclLocalizer::logMeanLikelihood() const {
+  const std::size_t n = poses_.size();
+  double m = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) m = std::max(m, log_weights_[i] + scan_log_likelihood_[i]);
+  if (!std::isfinite(m)) return m;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    sum += std::exp(log_weights_[i] + scan_log_likelihood_[i] - m);
+  return m + std::log(sum);
+}
+
+double MclLocalizer::temperingExponent() const {
+  if (!settling_ || params_.global_tempering_ess == 0.0) return 1.0;
+  const std::span<const double> prior = log_weights_;
+  const std::span<const double> lik = scan_log_likelihood_;
+  const double target = params_.global_tempering_ess * effectiveShare(prior, lik, 0.0);
+  if (effectiveShare(prior, lik, 1.0) >= target) return 1.0;
+  double lo = 0.0;  // effectiveShare(lo) >= target
+  double hi = 1.0;  // effectiveShare(hi) < target
+  for (int k = 0; k < kTemperingBisections; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (effectiveShare(prior, lik, mid) >= target ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+void MclLocalizer::trackSettling() {
+  const bool one_place = estimate().confidence >= kSettledShare;
+  settled_updates_ = one_place ? settled_updates_ + 1 : 0;
+  if (settled_updates_ >= params_.global_settle_updates) settling_ = false;
 }
 
 void MclLocalizer::resetToUniformWeights() {
@@ -338,7 +424,9 @@ void MclLocalizer::resetRecoveryAverages() {
 }
 
 void MclLocalizer::updateRecoveryAverages(double log_mean_likelihood) {
-  if (params_.recovery_alpha_slow == 0.0 && params_.recovery_alpha_fast == 0.0) {
+  const double alpha_slow = params_.recovery_alpha_slow;
+  const double alpha_fast = params_.recovery_alpha_fast;
+  if (alpha_slow == 0.0 && alpha_fast == 0.0) {
     return;
   }
   if (!have_averages_) {
@@ -347,8 +435,8 @@ void MclLocalizer::updateRecoveryAverages(double log_mean_likelihood) {
     have_averages_ = true;
     return;
   }
-  log_w_slow_ = logMix(log_w_slow_, log_mean_likelihood, params_.recovery_alpha_slow);
-  log_w_fast_ = logMix(log_w_fast_, log_mean_likelihood, params_.recovery_alpha_fast);
+  log_w_slow_ = logMix(log_w_slow_, log_mean_likelihood, alpha_slow);
+  log_w_fast_ = logMix(log_w_fast_, log_mean_likelihood, alpha_fast);
 }
 
 double MclLocalizer::recoveryProbability() const {

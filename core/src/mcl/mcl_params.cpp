@@ -25,6 +25,9 @@ constexpr ParameterRange kSigmaHit{0.0, 10.0, true};
 constexpr ParameterRange kMaxDistance{0.0, 100.0, true};
 constexpr ParameterRange kMaxBeams{1.0, 100000.0};  // the CARMEN reader's beam limit
 constexpr ParameterRange kResampleInterval{1.0, 1000.0};
+constexpr ParameterRange kGlobalParticles{0.0, static_cast<double>(kMaxParticles)};
+constexpr ParameterRange kTemperingEss{0.0, 1.0};
+constexpr ParameterRange kSettleUpdates{1.0, 1000.0};
 constexpr ParameterRange kRecoveryAlpha{0.0, 1.0};
 constexpr ParameterRange kUpdateMinD{0.0, 100.0};
 constexpr ParameterRange kMotionStepD{0.0, 100.0};
@@ -52,6 +55,8 @@ MclParams mclPreset(std::string_view name) {
     params.max_motion_step_d = 0.0;
     params.max_motion_step_a = 0.0;
     params.kld_predicted = false;
+    params.global_particles = 0;
+    params.global_tempering_ess = 0.0;
     return params;
   }
   throw ConfigError("unknown MCL preset '" + std::string(name) +
@@ -86,6 +91,9 @@ void validateMclParams(const MclParams& p) {
   if (p.sensor_model != MclSensorModel::Product && p.sensor_model != MclSensorModel::AmclCube) {
     throw ParameterError("mcl.sensor_model", "mcl.sensor_model is not a known form");
   }
+  check("global_particles", static_cast<double>(p.global_particles), kGlobalParticles);
+  check("global_tempering_ess", p.global_tempering_ess, kTemperingEss);
+  check("global_settle_updates", static_cast<double>(p.global_settle_updates), kSettleUpdates);
   check("resample_interval", static_cast<double>(p.resample_interval), kResampleInterval);
   check("recovery_alpha_slow", p.recovery_alpha_slow, kRecoveryAlpha);
   check("recovery_alpha_fast", p.recovery_alpha_fast, kRecoveryAlpha);

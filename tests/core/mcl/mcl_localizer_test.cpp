@@ -90,10 +90,13 @@ TEST_F(MclLocalizerTest, GlobalLocalizationConvergesInAnAsymmetricRoom) {
   // The product likelihood of 60 beams is sharp: its basin around the truth is about
   // ±0.2 m × ±0.05 rad, so the uniform start must put a particle there. In this 34 m²
   // room 20000 particles missed it for 3 seeds of 30 and locked onto the near-mirror pose;
-  // 100000 converged for all 30 (docs/MCL.md). KLD then shrinks the set.
+  // 100000 converged for all 30 (docs/MCL.md). KLD then shrinks the set. This is AMCL's
+  // global start (no tempering, max_particles); mcl_global_start_test.cpp checks ours.
   const std::vector<Pose2D> path = loopPath({0.8, 2.5, 0.0});
   for (std::uint64_t seed : {1u, 2u}) {
     MclParams params;
+    params.global_particles = 0;
+    params.global_tempering_ess = 0.0;
     params.max_particles = 100000;
     params.seed = seed;
     MclLocalizer mcl(world_.field, world_.free_mask, params);

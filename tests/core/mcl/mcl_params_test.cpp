@@ -55,6 +55,8 @@ TEST(MclParams, Presets) {
   EXPECT_EQ(literal.max_motion_step_d, 0.0);  // nav2 samples every motion in one step
   EXPECT_EQ(literal.max_motion_step_a, 0.0);
   EXPECT_FALSE(literal.kld_predicted);
+  EXPECT_EQ(literal.global_particles, 0u);  // nav2 starts globally with max_particles
+  EXPECT_EQ(literal.global_tempering_ess, 0.0);
 
   for (std::string_view name : mclPresetNames()) {
     EXPECT_NO_THROW(validateMclParams(mclPreset(name)));
@@ -86,6 +88,10 @@ TEST(MclParams, ValidationRejectsEachBadField) {
       [](MclParams& p) { p.resample_interval = 0; },
       [](MclParams& p) { p.recovery_alpha_slow = 1.5; },
       [](MclParams& p) { p.recovery_alpha_fast = -0.1; },
+      [](MclParams& p) { p.global_particles = kMaxParticles + 1; },
+      [](MclParams& p) { p.global_tempering_ess = 1.5; },
+      [=](MclParams& p) { p.global_tempering_ess = nan; },
+      [](MclParams& p) { p.global_settle_updates = 0; },
       [](MclParams& p) { p.gate.min_distance = -1.0; },
       [=](MclParams& p) { p.gate.min_angle = nan; },
   };

@@ -101,6 +101,10 @@ class MclLocalizer : public Localizer {
   [[nodiscard]] const std::optional<ReinitializationEvent>& lastReinitialization() const {
     return last_reinitialization_;
   }
+  /// @brief Whether a global start is still settling (its weighing tempered).
+  [[nodiscard]] bool settling() const { return settling_; }
+  /// @brief The likelihood exponent β the last weighing used (1 = AMCL's weighing).
+  [[nodiscard]] double lastTempering() const { return last_tempering_; }
   /// @brief Whether the filter holds particles.
   [[nodiscard]] bool initialized() const { return !poses_.empty(); }
   /// @brief The parameters in use.
@@ -118,6 +122,13 @@ class MclLocalizer : public Localizer {
   template <typename Sample>
   void growToPredictedBound(const Sample& sample);
   void computeEstimate() const;
+  // The exponent β of this scan's likelihood (1 unless settling).
+  [[nodiscard]] double temperingExponent() const;
+  // log Σ wᵢ p(z|xᵢ) of this scan, before the weights take it in.
+  [[nodiscard]] double logMeanLikelihood() const;
+  void trackSettling();
+  // Particles of a global start (MclParams::global_particles, or max_particles).
+  [[nodiscard]] std::size_t globalStartSize() const;
   [[nodiscard]] bool onTheMap(const Pose2D& pose) const;
   [[nodiscard]] bool anyParticleOnTheMap() const;
 
@@ -136,7 +147,12 @@ class MclLocalizer : public Localizer {
 
   std::vector<Pose2D> poses_;
   std::vector<Pose2D> next_poses_;
-  std::vector<double> log_weights_;  // log of the normalised weights
+  std::vector<double> log_weights_;          // log of the normalised weights
+  std::vector<double> scan_log_likelihood_;  // this scan's log p(z|x) per particle
+  // A global start not yet settled: weighing is tempered (MclParams::global_tempering_ess).
+  bool settling_ = false;
+  std::size_t settled_updates_ = 0;
+  double last_tempering_ = 1.0;
   std::vector<double> weights_;
   std::vector<double> cumulative_;
   mcl::GuideTable guide_;

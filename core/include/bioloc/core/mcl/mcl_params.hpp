@@ -59,6 +59,21 @@ struct MclParams {
   std::size_t max_beams = 60;        ///< [max_beams] beams used per scan (evenly spaced)
   MclSensorModel sensor_model = MclSensorModel::Product;  ///< how beam likelihoods combine
 
+  /// Particles of a global start (beyond AMCL, which starts with max_particles): the set
+  /// keeps this size, whatever KLD's bound, until the start has settled; then AMCL's KLD
+  /// sizing within [min_particles, max_particles] takes over. Enough particles per place
+  /// keep every place that fits alive (a symmetric world) and one near the true pose in a
+  /// large one. 0 = max_particles, AMCL's global start.
+  std::size_t global_particles = 10000;
+  /// Tempered weighing after a global start (beyond AMCL): until the belief has settled,
+  /// each scan's likelihood enters as p(z|x)^β with the largest β in (0, 1] that keeps the
+  /// effective sample size at least this share of the set, so one scan cannot collapse a
+  /// spread belief onto its luckiest particle. 0 = off (AMCL: β = 1 always).
+  double global_tempering_ess = 0.5;
+  /// Consecutive updates on which one cluster must hold global_settle_share of the weight
+  /// before a global start counts as settled and weighing returns to β = 1 (AMCL).
+  std::size_t global_settle_updates = 5;
+
   std::size_t resample_interval = 1;  ///< [resample_interval] sensor updates per resampling
   double recovery_alpha_slow = 0.0;   ///< [recovery_alpha_slow] 0 = recovery off (nav2)
   double recovery_alpha_fast = 0.0;   ///< [recovery_alpha_fast] 0 = recovery off (nav2)
