@@ -114,6 +114,8 @@ void forEachMclField(MclParams& p, Visit&& visit) {
   visit("global_particles", p.global_particles);
   visit("global_tempering_ess", p.global_tempering_ess);
   visit("global_settle_updates", p.global_settle_updates);
+  visit("relocalize_drop", p.relocalize_drop);
+  visit("relocalize_after", p.relocalize_after);
   visit("resample_interval", p.resample_interval);
   visit("recovery_alpha_slow", p.recovery_alpha_slow);
   visit("recovery_alpha_fast", p.recovery_alpha_fast);

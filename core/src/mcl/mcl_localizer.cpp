@@ -33,6 +33,10 @@ constexpr int kTemperingBisections = 30;
 // A global start has settled once one cluster holds this share of the weight.
 constexpr double kSettledShare = 0.95;
 
+// Rate of the running mean of the per-beam log-likelihood that relocalize_drop is
+// measured from: about the last 20 updates (the status monitor's baseline_rate).
+constexpr double kFitBaselineRate = 0.05;
+
 template <typename Body>
 void forEachParticle(std::size_t n, const Body& body) {
   parallelFor(n, kGrain, [&](std::size_t begin, std::size_t end) {
@@ -161,6 +165,8 @@ void MclLocalizer::startNewBelief() {
   weighings_since_resample_ = 0;
   settled_updates_ = 0;
   last_tempering_ = 1.0;
+  have_fit_baseline_ = false;
+  poor_fit_streak_ = 0;
   estimate_stale_ = true;
 }
 
@@ -176,8 +182,16 @@ PoseEstimate MclLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
     ++reinitializations_;
     last_reinitialization_ = ReinitializationEvent{updates_, "every particle left the map"};
   }
-  if (weigh(scan) && ++weighings_since_resample_ >= params_.resample_interval) {
-    resample();
+  if (weigh(scan)) {
+    if (scansStoppedFitting()) {
+      // The belief no longer explains the scans (a kidnap): search the whole map again,
+      // with this scan, as a global start does.
+      initializeGlobal();
+      ++reinitializations_;
+      last_reinitialization_ = ReinitializationEvent{updates_, "the scans stopped fitting"};
+      (void)weigh(scan);
+    }
+    if (++weighings_since_resample_ >= params_.resample_interval) resample();
   }
   if (settling_) trackSettling();
   return estimate();
@@ -276,8 +290,30 @@ bool MclLocalizer::weigh(const LaserScan& scan) {
     weights_[i] = std::exp(log_weights_[i]);
   }
   // The prior weights summed to one, so the total is the prior-weighted mean likelihood.
-  updateRecoveryAverages(beta == 1.0 ? log_total : log_mean_likelihood);
+  last_log_mean_likelihood_ = beta == 1.0 ? log_total : log_mean_likelihood;
+  updateRecoveryAverages(last_log_mean_likelihood_);
   return true;
+}
+
+bool MclLocalizer::scansStoppedFitting() {
+  if (settling_ || params_.relocalize_drop == 0.0) {
+    poor_fit_streak_ = 0;
+    have_fit_baseline_ = false;
+    return false;
+  }
+  const double per_beam = last_log_mean_likelihood_ / static_cast<double>(sensor_.beamCount());
+  if (!have_fit_baseline_) {
+    fit_baseline_ = per_beam;
+    have_fit_baseline_ = true;
+    return false;
+  }
+  if (per_beam < fit_baseline_ - params_.relocalize_drop) {
+    ++poor_fit_streak_;  // poorly fitting scans do not move the baseline
+  } else {
+    poor_fit_streak_ = 0;
+    fit_baseline_ = (1.0 - kFitBaselineRate) * fit_baseline_ + kFitBaselineRate * per_beam;
+  }
+  return poor_fit_streak_ >= params_.relocalize_after;
 }
 
 void MclLocalizer::resample() {

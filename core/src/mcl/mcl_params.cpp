@@ -28,6 +28,8 @@ constexpr ParameterRange kResampleInterval{1.0, 1000.0};
 constexpr ParameterRange kGlobalParticles{0.0, static_cast<double>(kMaxParticles)};
 constexpr ParameterRange kTemperingEss{0.0, 1.0};
 constexpr ParameterRange kSettleUpdates{1.0, 1000.0};
+constexpr ParameterRange kRelocalizeDrop{0.0, 100.0};
+constexpr ParameterRange kRelocalizeAfter{1.0, 1000.0};
 constexpr ParameterRange kRecoveryAlpha{0.0, 1.0};
 constexpr ParameterRange kUpdateMinD{0.0, 100.0};
 constexpr ParameterRange kMotionStepD{0.0, 100.0};
@@ -57,6 +59,7 @@ MclParams mclPreset(std::string_view name) {
     params.kld_predicted = false;
     params.global_particles = 0;
     params.global_tempering_ess = 0.0;
+    params.relocalize_drop = 0.0;
     return params;
   }
   throw ConfigError("unknown MCL preset '" + std::string(name) +
@@ -94,6 +97,8 @@ void validateMclParams(const MclParams& p) {
   check("global_particles", static_cast<double>(p.global_particles), kGlobalParticles);
   check("global_tempering_ess", p.global_tempering_ess, kTemperingEss);
   check("global_settle_updates", static_cast<double>(p.global_settle_updates), kSettleUpdates);
+  check("relocalize_drop", p.relocalize_drop, kRelocalizeDrop, "nats/beam");
+  check("relocalize_after", static_cast<double>(p.relocalize_after), kRelocalizeAfter);
   check("resample_interval", static_cast<double>(p.resample_interval), kResampleInterval);
   check("recovery_alpha_slow", p.recovery_alpha_slow, kRecoveryAlpha);
   check("recovery_alpha_fast", p.recovery_alpha_fast, kRecoveryAlpha);

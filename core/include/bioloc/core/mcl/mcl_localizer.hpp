@@ -127,6 +127,8 @@ class MclLocalizer : public Localizer {
   // log Σ wᵢ p(z|xᵢ) of this scan, before the weights take it in.
   [[nodiscard]] double logMeanLikelihood() const;
   void trackSettling();
+  // Feeds the last weighing to the lost test; true when the belief should start over.
+  [[nodiscard]] bool scansStoppedFitting();
   // Particles of a global start (MclParams::global_particles, or max_particles).
   [[nodiscard]] std::size_t globalStartSize() const;
   [[nodiscard]] bool onTheMap(const Pose2D& pose) const;
@@ -153,6 +155,12 @@ class MclLocalizer : public Localizer {
   bool settling_ = false;
   std::size_t settled_updates_ = 0;
   double last_tempering_ = 1.0;
+  // The lost test (MclParams::relocalize_drop): this scan's log mean likelihood and the
+  // running per-beam baseline it is compared with.
+  double last_log_mean_likelihood_ = 0.0;
+  bool have_fit_baseline_ = false;
+  double fit_baseline_ = 0.0;
+  std::size_t poor_fit_streak_ = 0;
   std::vector<double> weights_;
   std::vector<double> cumulative_;
   mcl::GuideTable guide_;

@@ -74,6 +74,14 @@ struct MclParams {
   /// before a global start counts as settled and weighing returns to β = 1 (AMCL).
   std::size_t global_settle_updates = 5;
 
+  /// Relocalization when lost (beyond AMCL, whose recovery is off by default and, on, too
+  /// slow for the product likelihood): when the mean scan log-likelihood per beam stays
+  /// more than this many nats below its running mean for relocalize_after updates, the
+  /// filter starts globally again (counted in reinitializations()). Never while a global
+  /// start settles. 0 = off (AMCL).
+  double relocalize_drop = 0.5;
+  std::size_t relocalize_after = 2;  ///< updates in a row below the drop
+
   std::size_t resample_interval = 1;  ///< [resample_interval] sensor updates per resampling
   double recovery_alpha_slow = 0.0;   ///< [recovery_alpha_slow] 0 = recovery off (nav2)
   double recovery_alpha_fast = 0.0;   ///< [recovery_alpha_fast] 0 = recovery off (nav2)
