@@ -123,7 +123,9 @@ TEST_F(MclLocalizerTest, AugmentedMclInjectsRandomParticlesWhenTheScanStopsMatch
   for (const char* preset : {"augmented", "amcl"}) {
     SCOPED_TRACE(preset);
     const bool augmented = std::string_view(preset) == "augmented";
-    MclLocalizer mcl(world_.field, world_.free_mask, mclPreset(preset));
+    MclParams params = mclPreset(preset);
+    params.relocalize_drop = 0.0;  // AMCL's recovery alone (mcl_relocalize_test.cpp: ours)
+    MclLocalizer mcl(world_.field, world_.free_mask, params);
     mcl.initializeGaussian(believed, 0.1, 0.05);
     for (int i = 0; i < 5; ++i) {
       mcl.update({}, scan_believed);

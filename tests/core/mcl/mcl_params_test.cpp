@@ -57,6 +57,7 @@ TEST(MclParams, Presets) {
   EXPECT_FALSE(literal.kld_predicted);
   EXPECT_EQ(literal.global_particles, 0u);  // nav2 starts globally with max_particles
   EXPECT_EQ(literal.global_tempering_ess, 0.0);
+  EXPECT_EQ(literal.relocalize_drop, 0.0);  // nav2 stays lost
 
   for (std::string_view name : mclPresetNames()) {
     EXPECT_NO_THROW(validateMclParams(mclPreset(name)));
@@ -92,6 +93,8 @@ TEST(MclParams, ValidationRejectsEachBadField) {
       [](MclParams& p) { p.global_tempering_ess = 1.5; },
       [=](MclParams& p) { p.global_tempering_ess = nan; },
       [](MclParams& p) { p.global_settle_updates = 0; },
+      [](MclParams& p) { p.relocalize_drop = -0.5; },
+      [](MclParams& p) { p.relocalize_after = 0; },
       [](MclParams& p) { p.gate.min_distance = -1.0; },
       [=](MclParams& p) { p.gate.min_angle = nan; },
   };

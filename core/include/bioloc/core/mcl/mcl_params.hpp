@@ -80,7 +80,7 @@ struct MclParams {
   /// filter starts globally again (counted in reinitializations()). Never while a global
   /// start settles. 0 = off (AMCL).
   double relocalize_drop = 0.5;
-  std::size_t relocalize_after = 2;  ///< updates in a row below the drop
+  std::size_t relocalize_after = 3;  ///< updates in a row below the drop
 
   std::size_t resample_interval = 1;  ///< [resample_interval] sensor updates per resampling
   double recovery_alpha_slow = 0.0;   ///< [recovery_alpha_slow] 0 = recovery off (nav2)

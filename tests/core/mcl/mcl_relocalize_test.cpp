@@ -1,0 +1,98 @@
+// Relocalization when lost (docs/MCL.md, "Relocalization"): the scans stop fitting the
+// belief, and the filter starts globally again instead of staying lost.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <numbers>
+#include <vector>
+
+#include "bioloc/core/mcl/mcl_localizer.hpp"
+#include "core/mcl/synthetic_world.hpp"
+
+namespace bioloc {
+namespace {
+
+using mcl_test::castScan;
+using mcl_test::headingError;
+using mcl_test::positionError;
+using mcl_test::SyntheticWorld;
+
+constexpr std::size_t kBeams = 181;
+constexpr double kFov = 1.5 * std::numbers::pi;
+constexpr double kRangeMax = 10.0;
+
+std::vector<Pose2D> straight(const Pose2D& start, int steps, double forward) {
+  std::vector<Pose2D> path{start};
+  for (int i = 0; i < steps; ++i) path.push_back(compose(path.back(), {forward, 0.0, 0.0}));
+  return path;
+}
+
+// Tracks along y = 2.5 eastwards, then is carried to (4, 3.8) facing west and drives on:
+// the odometry never sees the carry.
+struct KidnapRun {
+  std::size_t updates_to_relocalize = 0;  // 0 = never
+  PoseEstimate final_estimate;
+  Pose2D final_truth;
+  std::size_t reinitializations = 0;
+  bool settling = false;
+};
+
+KidnapRun kidnap(const MclParams& params) {
+  const SyntheticWorld& world = mcl_test::asymmetricRoom();
+  const std::vector<Pose2D> before = straight({0.8, 2.5, 0.0}, 8, 0.25);
+  const std::vector<Pose2D> after = straight({4.0, 3.8, std::numbers::pi}, 16, 0.15);
+  MclLocalizer mcl(world.field, world.free_mask, params);
+  mcl.initializeGaussian(before.front(), 0.1, 0.05);
+  for (std::size_t k = 1; k < before.size(); ++k) {
+    mcl.update(between(before[k - 1], before[k]),
+               castScan(world, before[k], kBeams, kFov, kRangeMax));
+  }
+  EXPECT_LT(positionError(mcl.estimate().pose, before.back()), 0.1);
+  EXPECT_EQ(mcl.reinitializations(), 0u);  // tracking never relocalizes
+  KidnapRun run;
+  for (std::size_t k = 1; k < after.size(); ++k) {
+    mcl.update(between(after[k - 1], after[k]), castScan(world, after[k], kBeams, kFov, kRangeMax));
+    if (run.updates_to_relocalize == 0 && mcl.reinitializations() > 0)
+      run.updates_to_relocalize = k;
+  }
+  run.final_estimate = mcl.estimate();
+  run.final_truth = after.back();
+  run.reinitializations = mcl.reinitializations();
+  run.settling = mcl.settling();
+  return run;
+}
+
+TEST(MclRelocalize, AKidnappedFilterStartsOverAndFindsTheNewPlace) {
+  for (std::uint64_t seed : {1u, 2u}) {
+    MclParams params;
+    params.seed = seed;
+    const KidnapRun run = kidnap(params);
+    EXPECT_EQ(run.reinitializations, 1u) << "seed " << seed;
+    // relocalize_after = 3: the third poorly fitting scan starts the search.
+    EXPECT_EQ(run.updates_to_relocalize, params.relocalize_after) << "seed " << seed;
+    EXPECT_LT(positionError(run.final_estimate.pose, run.final_truth), 0.15)
+        << "seed " << seed << " settling " << run.settling << " confidence "
+        << run.final_estimate.confidence;
+    EXPECT_LT(headingError(run.final_estimate.pose, run.final_truth), 0.1) << "seed " << seed;
+  }
+}
+
+TEST(MclRelocalize, WithoutItTheFilterStaysWhereItWas) {
+  MclParams params;
+  params.relocalize_drop = 0.0;  // AMCL
+  params.seed = 1;
+  const KidnapRun run = kidnap(params);
+  EXPECT_EQ(run.reinitializations, 0u);
+  EXPECT_GT(positionError(run.final_estimate.pose, run.final_truth), 0.5);
+}
+
+TEST(MclRelocalize, MoreUpdatesBelowTheDropAreAskedFor) {
+  MclParams params;
+  params.seed = 1;
+  params.relocalize_after = 4;
+  const KidnapRun run = kidnap(params);
+  EXPECT_EQ(run.updates_to_relocalize, 4u);
+}
+
+}  // namespace
+}  // namespace bioloc
