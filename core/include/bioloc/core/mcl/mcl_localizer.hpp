@@ -48,7 +48,10 @@ class MclLocalizer : public Localizer {
                const MclParams& params)
       : MclLocalizer(shareGrid(field), free_mask, params) {}
 
-  /// @brief max_particles poses uniform over the free cells, uniform heading.
+  /// @brief MclParams::global_particles poses (max_particles when 0) uniform over the free
+  /// cells, uniform heading. The start then settles (settling()): the set keeps its size
+  /// and each scan is weighed tempered until one cluster holds the belief (docs/MCL.md,
+  /// "Global start").
   void initializeGlobal() override;
   /// @brief max_particles poses from N(mean, diag(σ_xy², σ_xy², σ_θ²)), as AMCL's pf_init.
   /// When no particle lands on the map, a global start instead (as the pose cells do; not
@@ -59,7 +62,9 @@ class MclLocalizer : public Localizer {
   /// @brief predict(motion), weigh(scan) and, every resample_interval weighings, resample().
   /// When the motion has carried every particle off the map (an odometry jump), the filter
   /// re-initializes globally before weighing, and counts it (reinitializations()), as the
-  /// pose cells do when their activity leaves the map. The update gate (update_min_d /
+  /// pose cells do when their activity leaves the map; and when the scans have stopped
+  /// fitting the belief (MclParams::relocalize_drop), it re-initializes globally and
+  /// weighs this scan again. The update gate (update_min_d /
   /// update_min_a) is the caller's job (UpdateGate). Before any initialization it starts
   /// globally, as the pose cells do.
   /// @throws ConfigError for a non-finite motion; InputError for a scan with usable beams
