@@ -125,6 +125,7 @@ void MclLocalizer::initializeGlobal() {
   });
   startNewBelief();
   settling_ = true;
+  started_globally_ = true;
 }
 
 std::size_t MclLocalizer::globalStartSize() const {
@@ -143,6 +144,7 @@ void MclLocalizer::initializeGaussian(const Pose2D& mean, double sigma_xy, doubl
   });
   startNewBelief();
   settling_ = false;
+  started_globally_ = false;
   // Nothing to track when the whole Gaussian lies off the map: start globally instead.
   if (!anyParticleOnTheMap()) initializeGlobal();
 }
@@ -296,7 +298,8 @@ bool MclLocalizer::weigh(const LaserScan& scan) {
 }
 
 bool MclLocalizer::scansStoppedFitting() {
-  if (settling_ || params_.relocalize_drop == 0.0) {
+  const bool watched = started_globally_ || params_.relocalize_from_prior;
+  if (settling_ || !watched || params_.relocalize_drop == 0.0) {
     poor_fit_streak_ = 0;
     have_fit_baseline_ = false;
     return false;

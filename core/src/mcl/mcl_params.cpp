@@ -60,6 +60,7 @@ MclParams mclPreset(std::string_view name) {
     params.global_particles = 0;
     params.global_tempering_ess = 0.0;
     params.relocalize_drop = 0.0;
+    params.relocalize_from_prior = false;
     return params;
   }
   throw ConfigError("unknown MCL preset '" + std::string(name) +

@@ -58,6 +58,7 @@ TEST(MclParams, Presets) {
   EXPECT_EQ(literal.global_particles, 0u);  // nav2 starts globally with max_particles
   EXPECT_EQ(literal.global_tempering_ess, 0.0);
   EXPECT_EQ(literal.relocalize_drop, 0.0);  // nav2 stays lost
+  EXPECT_FALSE(MclParams{}.relocalize_from_prior);
 
   for (std::string_view name : mclPresetNames()) {
     EXPECT_NO_THROW(validateMclParams(mclPreset(name)));

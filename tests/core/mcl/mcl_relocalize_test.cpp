@@ -65,6 +65,7 @@ KidnapRun kidnap(const MclParams& params) {
 TEST(MclRelocalize, AKidnappedFilterStartsOverAndFindsTheNewPlace) {
   for (std::uint64_t seed : {1u, 2u}) {
     MclParams params;
+    params.relocalize_from_prior = true;
     params.seed = seed;
     const KidnapRun run = kidnap(params);
     EXPECT_EQ(run.reinitializations, 1u) << "seed " << seed;
@@ -78,17 +79,48 @@ TEST(MclRelocalize, AKidnappedFilterStartsOverAndFindsTheNewPlace) {
 }
 
 TEST(MclRelocalize, WithoutItTheFilterStaysWhereItWas) {
+  MclParams off;
+  off.relocalize_from_prior = true;
+  off.relocalize_drop = 0.0;     // AMCL
+  MclParams from_prior_default;  // a run from a prior is AMCL's filter by default
+  for (const MclParams& base : {off, from_prior_default}) {
+    MclParams params = base;
+    params.seed = 1;
+    const KidnapRun run = kidnap(params);
+    EXPECT_EQ(run.reinitializations, 0u);
+    EXPECT_GT(positionError(run.final_estimate.pose, run.final_truth), 0.5);
+  }
+}
+
+TEST(MclRelocalize, AGlobalStartRelocalizesAfterAKidnapByDefault) {
+  const SyntheticWorld& world = mcl_test::asymmetricRoom();
+  // Out along y = 2.5, a half turn on the spot and back: enough for the start to settle.
+  std::vector<Pose2D> before = straight({0.8, 2.5, 0.0}, 10, 0.25);
+  for (int i = 0; i < 8; ++i)
+    before.push_back(compose(before.back(), {0.0, 0.0, std::numbers::pi / 8.0}));
+  for (int i = 0; i < 10; ++i) before.push_back(compose(before.back(), {0.25, 0.0, 0.0}));
+  const std::vector<Pose2D> after = straight({4.0, 3.8, std::numbers::pi}, 16, 0.15);
   MclParams params;
-  params.relocalize_drop = 0.0;  // AMCL
   params.seed = 1;
-  const KidnapRun run = kidnap(params);
-  EXPECT_EQ(run.reinitializations, 0u);
-  EXPECT_GT(positionError(run.final_estimate.pose, run.final_truth), 0.5);
+  MclLocalizer mcl(world.field, world.free_mask, params);
+  mcl.initializeGlobal();
+  for (std::size_t k = 1; k < before.size(); ++k) {
+    mcl.update(between(before[k - 1], before[k]),
+               castScan(world, before[k], kBeams, kFov, kRangeMax));
+  }
+  ASSERT_FALSE(mcl.settling());
+  ASSERT_LT(positionError(mcl.estimate().pose, before.back()), 0.1);
+  for (std::size_t k = 1; k < after.size(); ++k) {
+    mcl.update(between(after[k - 1], after[k]), castScan(world, after[k], kBeams, kFov, kRangeMax));
+  }
+  EXPECT_EQ(mcl.reinitializations(), 1u);
+  EXPECT_LT(positionError(mcl.estimate().pose, after.back()), 0.15);
 }
 
 TEST(MclRelocalize, MoreUpdatesBelowTheDropAreAskedFor) {
   MclParams params;
   params.seed = 1;
+  params.relocalize_from_prior = true;
   params.relocalize_after = 4;
   const KidnapRun run = kidnap(params);
   EXPECT_EQ(run.updates_to_relocalize, 4u);

@@ -63,7 +63,8 @@ class MclLocalizer : public Localizer {
   /// When the motion has carried every particle off the map (an odometry jump), the filter
   /// re-initializes globally before weighing, and counts it (reinitializations()), as the
   /// pose cells do when their activity leaves the map; and when the scans have stopped
-  /// fitting the belief (MclParams::relocalize_drop), it re-initializes globally and
+  /// fitting a belief from a global start (MclParams::relocalize_drop; from a prior too
+  /// with relocalize_from_prior), it re-initializes globally and
   /// weighs this scan again. The update gate (update_min_d /
   /// update_min_a) is the caller's job (UpdateGate). Before any initialization it starts
   /// globally, as the pose cells do.
@@ -158,6 +159,7 @@ class MclLocalizer : public Localizer {
   std::vector<double> scan_log_likelihood_;  // this scan's log p(z|x) per particle
   // A global start not yet settled: weighing is tempered (MclParams::global_tempering_ess).
   bool settling_ = false;
+  bool started_globally_ = false;  // the belief comes from a global start, not a prior
   std::size_t settled_updates_ = 0;
   double last_tempering_ = 1.0;
   // The lost test (MclParams::relocalize_drop): this scan's log mean likelihood and the

@@ -78,9 +78,14 @@ struct MclParams {
   /// slow for the product likelihood): when the mean scan log-likelihood per beam stays
   /// more than this many nats below its running mean for relocalize_after updates, the
   /// filter starts globally again (counted in reinitializations()). Never while a global
-  /// start settles. 0 = off (AMCL).
+  /// start settles; after a start from a prior only with relocalize_from_prior. 0 = off
+  /// (AMCL).
   double relocalize_drop = 0.5;
   std::size_t relocalize_after = 3;  ///< updates in a row below the drop
+  /// Also relocalize a run that started from a prior (initializeGaussian). false (default):
+  /// such a run is AMCL's filter, which holds its pose through a stretch of scans that
+  /// contradict the map (a covered sensor) and stays lost after a kidnap.
+  bool relocalize_from_prior = false;
 
   std::size_t resample_interval = 1;  ///< [resample_interval] sensor updates per resampling
   double recovery_alpha_slow = 0.0;   ///< [recovery_alpha_slow] 0 = recovery off (nav2)
