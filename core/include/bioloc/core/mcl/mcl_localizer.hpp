@@ -48,7 +48,10 @@ class MclLocalizer : public Localizer {
                const MclParams& params)
       : MclLocalizer(shareGrid(field), free_mask, params) {}
 
-  /// @brief max_particles poses uniform over the free cells, uniform heading.
+  /// @brief MclParams::global_particles poses (max_particles when 0) uniform over the free
+  /// cells, uniform heading. The start then settles (settling()): the set keeps its size
+  /// and each scan is weighed tempered until one cluster holds the belief (docs/MCL.md,
+  /// "Global start").
   void initializeGlobal() override;
   /// @brief max_particles poses from N(mean, diag(σ_xy², σ_xy², σ_θ²)), as AMCL's pf_init.
   /// When no particle lands on the map, a global start instead (as the pose cells do; not
@@ -59,7 +62,10 @@ class MclLocalizer : public Localizer {
   /// @brief predict(motion), weigh(scan) and, every resample_interval weighings, resample().
   /// When the motion has carried every particle off the map (an odometry jump), the filter
   /// re-initializes globally before weighing, and counts it (reinitializations()), as the
-  /// pose cells do when their activity leaves the map. The update gate (update_min_d /
+  /// pose cells do when their activity leaves the map; and when the scans have stopped
+  /// fitting a belief from a global start (MclParams::relocalize_drop; from a prior too
+  /// with relocalize_from_prior), it re-initializes globally and
+  /// weighs this scan again. The update gate (update_min_d /
   /// update_min_a) is the caller's job (UpdateGate). Before any initialization it starts
   /// globally, as the pose cells do.
   /// @throws ConfigError for a non-finite motion; InputError for a scan with usable beams
@@ -101,6 +107,10 @@ class MclLocalizer : public Localizer {
   [[nodiscard]] const std::optional<ReinitializationEvent>& lastReinitialization() const {
     return last_reinitialization_;
   }
+  /// @brief Whether a global start is still settling (its weighing tempered).
+  [[nodiscard]] bool settling() const { return settling_; }
+  /// @brief The likelihood exponent β the last weighing used (1 = AMCL's weighing).
+  [[nodiscard]] double lastTempering() const { return last_tempering_; }
   /// @brief Whether the filter holds particles.
   [[nodiscard]] bool initialized() const { return !poses_.empty(); }
   /// @brief The parameters in use.
@@ -118,6 +128,15 @@ class MclLocalizer : public Localizer {
   template <typename Sample>
   void growToPredictedBound(const Sample& sample);
   void computeEstimate() const;
+  // The exponent β of this scan's likelihood (1 unless settling).
+  [[nodiscard]] double temperingExponent() const;
+  // log Σ wᵢ p(z|xᵢ) of this scan, before the weights take it in.
+  [[nodiscard]] double logMeanLikelihood() const;
+  void trackSettling();
+  // Feeds the last weighing to the lost test; true when the belief should start over.
+  [[nodiscard]] bool scansStoppedFitting();
+  // Particles of a global start (MclParams::global_particles, or max_particles).
+  [[nodiscard]] std::size_t globalStartSize() const;
   [[nodiscard]] bool onTheMap(const Pose2D& pose) const;
   [[nodiscard]] bool anyParticleOnTheMap() const;
 
@@ -136,7 +155,19 @@ class MclLocalizer : public Localizer {
 
   std::vector<Pose2D> poses_;
   std::vector<Pose2D> next_poses_;
-  std::vector<double> log_weights_;  // log of the normalised weights
+  std::vector<double> log_weights_;          // log of the normalised weights
+  std::vector<double> scan_log_likelihood_;  // this scan's log p(z|x) per particle
+  // A global start not yet settled: weighing is tempered (MclParams::global_tempering_ess).
+  bool settling_ = false;
+  bool started_globally_ = false;  // the belief comes from a global start, not a prior
+  std::size_t settled_updates_ = 0;
+  double last_tempering_ = 1.0;
+  // The lost test (MclParams::relocalize_drop): this scan's log mean likelihood and the
+  // running per-beam baseline it is compared with.
+  double last_log_mean_likelihood_ = 0.0;
+  bool have_fit_baseline_ = false;
+  double fit_baseline_ = 0.0;
+  std::size_t poor_fit_streak_ = 0;
   std::vector<double> weights_;
   std::vector<double> cumulative_;
   mcl::GuideTable guide_;
