@@ -10,14 +10,16 @@
 namespace bioloc::posecell {
 namespace {
 
-// Applies op to every cell of every brick in parallel, then drops all-zero bricks.
-template <typename Op>
-void mapCells(BrickField& field, PassWorkspace& workspace, Op op) {
+// Applies op_for_brick(i) to every cell of brick i, bricks in parallel, then drops
+// all-zero bricks.
+template <typename OpForBrick>
+void mapCellsPerBrick(BrickField& field, PassWorkspace& workspace, OpForBrick op_for_brick) {
   workspace.keep.resize(field.size());
   forBricks(field.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i != end; ++i) {
       // Cells outside the box are 0 and op(0) is 0 for every op here; values only
       // shrink, so the box stays a superset.
+      const auto op = op_for_brick(i);
       float* cells = field.data(i);
       const BrickBox& box = field.box(i);
       bool any = false;
@@ -34,6 +36,17 @@ void mapCells(BrickField& field, PassWorkspace& workspace, Op op) {
     }
   });
   field.compact(workspace.keep);
+}
+
+// Applies op to every cell of every brick in parallel, then drops all-zero bricks.
+template <typename Op>
+void mapCells(BrickField& field, PassWorkspace& workspace, Op op) {
+  mapCellsPerBrick(field, workspace, [&op](std::size_t) { return op; });
+}
+
+// Subtracts the threshold from every cell, clamped at 0 (the paper's global inhibition).
+auto subtractClamped(float threshold) {
+  return [threshold](float v) { return v > threshold ? v - threshold : 0.0f; };
 }
 
 // The largest cell of brick i (over its box; the rest is 0).
@@ -88,31 +101,13 @@ void inhibitRegionally(BrickField& field, float fraction, int reach, PassWorkspa
       workspace.thresholds[i] = fraction * regionalMaximum(field, workspace.brick_max, i, reach);
     }
   });
-  workspace.keep.resize(field.size());
-  forBricks(field.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i != end; ++i) {
-      const float threshold = workspace.thresholds[i];
-      float* cells = field.data(i);
-      const BrickBox& box = field.box(i);
-      bool any = false;
-      for (int lt = box.lo[2]; lt <= box.hi[2]; ++lt) {
-        for (int ly = box.lo[1]; ly <= box.hi[1]; ++ly) {
-          float* row = cells + brickLocal(0, ly, lt);
-          for (int lx = 0; lx < kBrickEdge; ++lx) {
-            row[lx] = row[lx] > threshold ? row[lx] - threshold : 0.0f;
-            any |= row[lx] != 0.0f;
-          }
-        }
-      }
-      workspace.keep[i] = any ? 1 : 0;
-    }
-  });
-  field.compact(workspace.keep);
+  mapCellsPerBrick(field, workspace,
+                   [&](std::size_t i) { return subtractClamped(workspace.thresholds[i]); });
 }
 
 void inhibitGlobally(BrickField& field, float threshold, PassWorkspace& workspace) {
   if (!(threshold > 0.0f)) return;
-  mapCells(field, workspace, [threshold](float v) { return v > threshold ? v - threshold : 0.0f; });
+  mapCells(field, workspace, subtractClamped(threshold));
 }
 
 double normalizeActivity(BrickField& field) {

@@ -19,9 +19,9 @@ using mcl_test::headingError;
 using mcl_test::positionError;
 using mcl_test::SyntheticWorld;
 
-constexpr std::size_t kBeams = 181;
-constexpr double kFov = 1.5 * std::numbers::pi;
-constexpr double kRangeMax = 10.0;
+using mcl_test::kBeams;
+using mcl_test::kFov;
+using mcl_test::kRangeMax;
 // Few particles for the room, so that few land in the full likelihood's basin (about
 // ±0.2 m × ±0.05 rad) of the true pose: in AMCL's start and in ours alike.
 constexpr std::size_t kFewParticles = 600;

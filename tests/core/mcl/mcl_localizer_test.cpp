@@ -19,9 +19,9 @@ using mcl_test::headingError;
 using mcl_test::positionError;
 using mcl_test::SyntheticWorld;
 
-constexpr std::size_t kBeams = 181;
-constexpr double kFov = 1.5 * std::numbers::pi;
-constexpr double kRangeMax = 10.0;
+using mcl_test::kBeams;
+using mcl_test::kFov;
+using mcl_test::kRangeMax;
 
 // A loop through the free part of the asymmetric room, as (forward metres, turn radians)
 // steps; every step leaves the robot in free space.

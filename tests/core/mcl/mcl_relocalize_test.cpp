@@ -17,9 +17,9 @@ using mcl_test::headingError;
 using mcl_test::positionError;
 using mcl_test::SyntheticWorld;
 
-constexpr std::size_t kBeams = 181;
-constexpr double kFov = 1.5 * std::numbers::pi;
-constexpr double kRangeMax = 10.0;
+using mcl_test::kBeams;
+using mcl_test::kFov;
+using mcl_test::kRangeMax;
 
 std::vector<Pose2D> straight(const Pose2D& start, int steps, double forward) {
   std::vector<Pose2D> path{start};

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "bioloc/core/grid.hpp"
@@ -77,6 +78,11 @@ inline const SyntheticWorld& asymmetricRoom() {
       makeRoom(8.0, 5.0, 0.05, {{1.5, 1.0, 2.5, 1.8}, {5.0, 3.0, 5.6, 5.0}, {6.2, 0.0, 8.0, 1.2}});
   return world;
 }
+
+/// The LiDAR of the MCL tests: 181 beams over 270°, reaching 10 m.
+inline constexpr std::size_t kBeams = 181;
+inline constexpr double kFov = 1.5 * std::numbers::pi;
+inline constexpr double kRangeMax = 10.0;
 
 /// A scan ray-cast from `robot` ⊕ `sensor_offset`: `beams` beams over `fov` radians,
 /// marching 1/10 of a cell until a wall. Beams that reach range_max read range_max.
