@@ -4,8 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include <tbb/parallel_sort.h>
-
 #include "bioloc/core/detail/parallel_loops.hpp"
 
 namespace bioloc::posecell {
@@ -127,10 +125,10 @@ bool GlobalStartSearch::run(ObservationModel& model, const LaserScan& scan, std:
     });
     kept.resize(max_cells);
   }
-  // Cells are distinct, so the order is total: the same result for any thread count (a
-  // scan that is not distinctive keeps millions: the campus's first, 2.3 M, whose serial sort
-  // was 5 % of its update).
-  tbb::parallel_sort(kept.begin(), kept.end(), [](const ScoredCell& a, const ScoredCell& b) {
+  // Cells are distinct, so the order is total: the same result for any thread count. A
+  // serial sort (the campus's first scan keeps 2.3 M cells: about 5 % of its update)
+  // because tbb::parallel_sort bypasses the loop wrappers that show TSan TBB's edges.
+  std::sort(kept.begin(), kept.end(), [](const ScoredCell& a, const ScoredCell& b) {
     if (a.itheta != b.itheta) return a.itheta < b.itheta;
     if (a.iy != b.iy) return a.iy < b.iy;
     return a.ix < b.ix;
