@@ -12,8 +12,7 @@ namespace {
 // Blocks popped and expanded together (their children are bounded in parallel). The batch
 // is chosen from the bounds alone, so its size changes the work, never the kept cells.
 constexpr std::size_t kBatch = 256;
-// Blocks per task when bounding the coarsest level, and batch blocks per task.
-constexpr std::size_t kTopGrain = 64;
+// Batch blocks per task.
 constexpr std::size_t kBatchGrain = 8;
 // Children of a block: 2 x 2 blocks of the level below, same theta layer.
 constexpr int kChildren = 4;

@@ -319,27 +319,6 @@ float ObservationModel::cellScore(int ix, int iy, int itheta) const {
   return ratio_ > 0 ? cellSumChecked(ix, iy, itheta) : cellSum(ix, iy, itheta);
 }
 
-void ObservationModel::blockScores(int ix0, int iy0, int itheta, float* scores) const {
-  const bool rows = ratio_ > 0 && brickInsidePad(BrickCoord{ix0 / kE, iy0 / kE, 0});
-  for (int ly = 0; ly < kE; ++ly) {
-    const int iy = iy0 + ly;
-    float* out = scores + ly * kE;
-    if (iy >= cells_.ny) {
-      std::fill(out, out + kE, 0.0f);
-      continue;
-    }
-    if (rows) rowSums(ix0, iy, itheta, out);
-    for (int lx = 0; lx < kE; ++lx) {
-      const int ix = ix0 + lx;
-      if (ix >= cells_.nx) {
-        out[lx] = 0.0f;
-      } else if (!rows) {
-        out[lx] = cellScore(ix, iy, itheta);
-      }
-    }
-  }
-}
-
 std::int64_t ObservationModel::readSpan(int cells) const {
   const GridGeometry& g = grid_->geometry();
   if (ratio_ > 0) return static_cast<std::int64_t>(cells - 1) * ratio_ + 1;
@@ -443,6 +422,29 @@ __attribute__((target_clones("avx2", "default"))) void ObservationModel::rowSums
   const std::int32_t* off = offsets_.data() + static_cast<std::size_t>(itheta) * nb;
   // Same partial sums and order per cell as cellSum(), so both paths give the same bits.
   sumRow(rowBase(ix0, iy), off, nb, sums);
+}
+
+// After rowSums(): clang does not allow a multiversioned function to be used before its
+// definition.
+void ObservationModel::blockScores(int ix0, int iy0, int itheta, float* scores) const {
+  const bool rows = ratio_ > 0 && brickInsidePad(BrickCoord{ix0 / kE, iy0 / kE, 0});
+  for (int ly = 0; ly < kE; ++ly) {
+    const int iy = iy0 + ly;
+    float* out = scores + ly * kE;
+    if (iy >= cells_.ny) {
+      std::fill(out, out + kE, 0.0f);
+      continue;
+    }
+    if (rows) rowSums(ix0, iy, itheta, out);
+    for (int lx = 0; lx < kE; ++lx) {
+      const int ix = ix0 + lx;
+      if (ix >= cells_.nx) {
+        out[lx] = 0.0f;
+      } else if (!rows) {
+        out[lx] = cellScore(ix, iy, itheta);
+      }
+    }
+  }
 }
 
 ObservationOutcome ObservationModel::apply(const LaserScan& scan, double gamma,
