@@ -21,6 +21,7 @@ namespace bioloc {
 namespace {
 
 namespace ref = posecell::reference;
+using posecell::synthetic::flatGrid;
 
 TEST(RegionalInhibition, MatchesDenseReference) {
   const posecell::PoseCellGeometry g = ref::smallGeometry();  // 3 x 3 x 3 bricks
@@ -97,16 +98,6 @@ TEST(RegionalInhibition, OnePacketAloneIsTrimmedExactlyAsByTheWholeNetwork) {
   global.forEachActive([&](int x, int y, int t, float v) {
     EXPECT_EQ(regional.value(x, y, t), v) << x << " " << y << " " << t;
   });
-}
-
-LikelihoodGrid flatGrid(double size_m) {
-  GridGeometry geo;
-  geo.resolution = 0.05;
-  geo.width = static_cast<int>(size_m / geo.resolution);
-  geo.height = geo.width;
-  LikelihoodGrid grid;
-  grid.values = Grid2D<float>(geo, 0.5f);
-  return grid;
 }
 
 // The weight of the packet within 0.3 m and 0.3 rad of `pose`, if there is one.

@@ -6,18 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include "core/posecell/synthetic_world.hpp"
+
 namespace bioloc {
 namespace {
 
-LikelihoodGrid flatGrid(double size_m) {
-  GridGeometry geo;
-  geo.resolution = 0.05;
-  geo.width = static_cast<int>(size_m / geo.resolution);
-  geo.height = geo.width;
-  LikelihoodGrid grid;
-  grid.values = Grid2D<float>(geo, 0.5f);
-  return grid;
-}
+using posecell::synthetic::flatGrid;
 
 // Without observations, excitation spreads and (local and global) inhibition trims: the
 // attractor must hold a packet at a steady size, neither dying nor diffusing away.

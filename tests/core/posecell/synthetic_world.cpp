@@ -111,4 +111,14 @@ LaserScan simulateScan(const SyntheticWorld& world, const Pose2D& pose, int beam
   return scan;
 }
 
+LikelihoodGrid flatGrid(double size_m) {
+  GridGeometry geo;
+  geo.resolution = 0.05;
+  geo.width = static_cast<int>(size_m / geo.resolution);
+  geo.height = geo.width;
+  LikelihoodGrid grid;
+  grid.values = Grid2D<float>(geo, 0.5f);
+  return grid;
+}
+
 }  // namespace bioloc::posecell::synthetic

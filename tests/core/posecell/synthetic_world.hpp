@@ -40,4 +40,8 @@ SyntheticWorld makeTwinLRooms(double field_sigma = 0.1);
 LaserScan simulateScan(const SyntheticWorld& world, const Pose2D& pose, int beams, double noise,
                        std::mt19937& rng);
 
+/// A square likelihood grid of side size_m at 0.05 m, 0.5 everywhere: scans cannot tell
+/// any pose from another, so only the network's own dynamics move the activity.
+LikelihoodGrid flatGrid(double size_m);
+
 }  // namespace bioloc::posecell::synthetic
