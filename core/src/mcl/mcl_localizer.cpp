@@ -399,6 +399,16 @@ std::size_t MclLocalizer::kldResampleSize(double recovery_probability, std::uint
 
 namespace {
 
+// log Σ exp(a_i + β b_i), serial in index order (deterministic); -inf when every term is.
+double logSumExp(std::span<const double> a, std::span<const double> b, double beta) {
+  double m = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, a[i] + beta * b[i]);
+  if (!std::isfinite(m)) return m;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += std::exp(a[i] + beta * b[i] - m);
+  return m + std::log(sum);
+}
+
 // Effective sample share of the weights exp(lw_i + β ℓ_i), 1/n·(Σv)²/Σv², in logs.
 double effectiveShare(std::span<const double> log_prior, std::span<const double> log_lik,
                       double beta) {
@@ -419,14 +429,7 @@ double effectiveShare(std::span<const double> log_prior, std::span<const double>
 }  // namespace
 
 double MclLocalizer::logMeanLikelihood() const {
-  const std::size_t n = poses_.size();
-  double m = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < n; ++i) m = std::max(m, log_weights_[i] + scan_log_likelihood_[i]);
-  if (!std::isfinite(m)) return m;
-  double sum = 0.0;
-  for (std::size_t i = 0; i < n; ++i)
-    sum += std::exp(log_weights_[i] + scan_log_likelihood_[i] - m);
-  return m + std::log(sum);
+  return logSumExp(log_weights_, scan_log_likelihood_, 1.0);
 }
 
 double MclLocalizer::temperingExponent() const {
