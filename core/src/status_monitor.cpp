@@ -5,14 +5,6 @@
 #include <utility>
 
 namespace bioloc {
-namespace {
-
-bool samePlace(const Pose2D& a, const Pose2D& b, double distance, double angle) {
-  return std::hypot(a.x - b.x, a.y - b.y) <= distance &&
-         std::abs(wrapAngle(a.theta - b.theta)) <= angle;
-}
-
-}  // namespace
 
 HypothesisList mergeHypotheses(const HypothesisList& raw, const StatusParams& params) {
   HypothesisList merged;

@@ -24,8 +24,8 @@ bool ViewCellRelocalizer::isKnownHypothesis(const Pose2D& pose,
   if (!(params_.known_hypothesis_distance > 0.0)) return false;
   // Two matches of one scan that land on the same place count once, too.
   const auto near = [&](const Pose2D& other) {
-    return std::hypot(pose.x - other.x, pose.y - other.y) <= params_.known_hypothesis_distance &&
-           std::abs(normalizeAngle(pose.theta - other.theta)) <= params_.known_hypothesis_angle;
+    return samePlace(pose, other, params_.known_hypothesis_distance,
+                     params_.known_hypothesis_angle);
   };
   for (const Hypothesis& h : estimate.hypotheses) {
     if (near(h.pose)) return true;

@@ -39,6 +39,13 @@ inline Pose2D compose(const Pose2D& a, const Pose2D& b) {
   return {a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, normalizeAngle(a.theta + b.theta)};
 }
 
+/// @brief Whether two poses are within `distance` metres and `angle` radians of each other
+/// (one place, for merging hypotheses or telling a known one from a new one).
+inline bool samePlace(const Pose2D& a, const Pose2D& b, double distance, double angle) {
+  return std::hypot(a.x - b.x, a.y - b.y) <= distance &&
+         std::abs(wrapAngle(a.theta - b.theta)) <= angle;
+}
+
 /// @brief The inverse transform: compose(p, inverse(p)) is the identity.
 inline Pose2D inverse(const Pose2D& p) {
   const double c = std::cos(p.theta);
