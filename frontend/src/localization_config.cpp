@@ -39,6 +39,7 @@ void forEachPoseCellField(PoseCellSetup& s, Visit&& visit) {
   visit("global_inhibition", p.global_inhibition);
   visit("global_inhibition_relative", p.global_inhibition_relative);
   visit("global_inhibition_reach", p.global_inhibition_reach);
+  visit("global_inhibition_floor", p.global_inhibition_floor);
   visit("prune_fraction", p.prune_fraction);
   visit("max_active_cells", p.max_active_cells);
   visit("global_start_floor", p.global_start_floor);

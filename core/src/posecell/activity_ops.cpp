@@ -89,16 +89,21 @@ float regionalMaximum(const BrickField& field, std::span<const float> brick_max,
 
 }  // namespace
 
-void inhibitRegionally(BrickField& field, float fraction, int reach, PassWorkspace& workspace) {
+void inhibitRegionally(BrickField& field, float fraction, int reach, float floor,
+                       PassWorkspace& workspace) {
   if (!(fraction > 0.0f) || field.empty()) return;
   workspace.brick_max.resize(field.size());
   workspace.thresholds.resize(field.size());
   forBricks(field.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i != end; ++i) workspace.brick_max[i] = brickMaximum(field, i);
   });
+  // A maximum is exact in any order, so the serial scan is thread-count independent.
+  const float lowest_reference =
+      floor * *std::max_element(workspace.brick_max.begin(), workspace.brick_max.end());
   forBricks(field.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i != end; ++i) {
-      workspace.thresholds[i] = fraction * regionalMaximum(field, workspace.brick_max, i, reach);
+      const float nearby = regionalMaximum(field, workspace.brick_max, i, reach);
+      workspace.thresholds[i] = fraction * std::max(nearby, lowest_reference);
     }
   });
   mapCellsPerBrick(field, workspace,

@@ -117,7 +117,8 @@ void PoseCellNetwork::inhibit() { inhibition_.apply(field_, work_a_, work_b_, wo
 void PoseCellNetwork::inhibitGlobally() {
   const auto s = static_cast<float>(params_.global_inhibition);
   if (params_.global_inhibition_relative && params_.global_inhibition_reach > 0) {
-    posecell::inhibitRegionally(field_, s, params_.global_inhibition_reach, workspace_);
+    posecell::inhibitRegionally(field_, s, params_.global_inhibition_reach,
+                                static_cast<float>(params_.global_inhibition_floor), workspace_);
     return;
   }
   const float threshold = params_.global_inhibition_relative ? s * field_.maxValue() : s;

@@ -58,6 +58,7 @@ void validate(const PoseCellParams& p) {
   // way 1 or more wipes out every cell.
   check("global_inhibition", p.global_inhibition, kOpenFraction);
   check("global_inhibition_reach", p.global_inhibition_reach, kGlobalInhibitionReach, "bricks");
+  check("global_inhibition_floor", p.global_inhibition_floor, kUnitFraction);
   check("prune_fraction", p.prune_fraction, kOpenFraction);
   if (p.max_active_cells != 0 &&
       !kMaxActiveCells.contains(static_cast<double>(p.max_active_cells))) {

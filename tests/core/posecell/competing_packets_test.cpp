@@ -1,7 +1,8 @@
 // Competing packets: places the scans support equally must keep their activity (neither
 // merged nor dropped) until the evidence separates them. The relative global inhibition
 // compares a cell with the activity near it (posecell.global_inhibition_reach), so a weaker
-// packet far from the strongest is trimmed in proportion to its own peak, not starved.
+// packet far from the strongest is trimmed in proportion to its own peak, not starved,
+// as long as it holds posecell.global_inhibition_floor of the strongest's peak.
 
 #include <cmath>
 #include <optional>
@@ -28,13 +29,16 @@ TEST(RegionalInhibition, MatchesDenseReference) {
   std::mt19937 rng(53);
   for (const int reach : {1, 2}) {
     for (const double fraction : {0.05, 0.4}) {
-      ref::DenseVolume dense = ref::randomActivity(g, rng);
-      posecell::BrickField field;
-      ref::toField(dense, field);
-      posecell::PassWorkspace ws;
-      posecell::inhibitRegionally(field, static_cast<float>(fraction), reach, ws);
-      ref::inhibitRegionally(dense, fraction, reach);
-      ref::expectMatches(field, dense, 1e-6);
+      for (const double floor : {0.0, 0.3}) {
+        ref::DenseVolume dense = ref::randomActivity(g, rng);
+        posecell::BrickField field;
+        ref::toField(dense, field);
+        posecell::PassWorkspace ws;
+        posecell::inhibitRegionally(field, static_cast<float>(fraction), reach,
+                                    static_cast<float>(floor), ws);
+        ref::inhibitRegionally(dense, fraction, reach, floor);
+        ref::expectMatches(field, dense, 1e-6);
+      }
     }
   }
 }
@@ -56,7 +60,7 @@ TEST(RegionalInhibition, TrimsADistantWeakPacketByItsOwnPeak) {
   field.addValue(91, 80, 40, 0.05f);
   posecell::BrickField global = field;
   posecell::PassWorkspace ws;
-  posecell::inhibitRegionally(field, 0.2f, 2, ws);
+  posecell::inhibitRegionally(field, 0.2f, 2, 0.0f, ws);
   EXPECT_FLOAT_EQ(field.value(10, 10, 5), 0.8f);
   EXPECT_FLOAT_EQ(field.value(11, 10, 5), 0.3f);
   EXPECT_FLOAT_EQ(field.value(90, 80, 40), 0.08f);
@@ -67,6 +71,19 @@ TEST(RegionalInhibition, TrimsADistantWeakPacketByItsOwnPeak) {
   EXPECT_EQ(global.value(90, 80, 40), 0.0f);
 }
 
+TEST(RegionalInhibition, ADistantPacketBelowTheFloorIsInhibitedAgainstTheStrongest) {
+  const posecell::PoseCellGeometry g = roomGeometry(12.0);
+  posecell::BrickField field(g);
+  field.addValue(10, 10, 5, 1.0f);
+  field.addValue(90, 80, 40, 0.1f);  // far away, below 0.25 of the peak
+  field.addValue(50, 20, 60, 0.4f);  // far away, above it
+  posecell::PassWorkspace ws;
+  posecell::inhibitRegionally(field, 0.2f, 2, 0.25f, ws);
+  EXPECT_FLOAT_EQ(field.value(10, 10, 5), 0.8f);
+  EXPECT_FLOAT_EQ(field.value(90, 80, 40), 0.05f);  // 0.1 - 0.2 * 0.25 * 1.0
+  EXPECT_FLOAT_EQ(field.value(50, 20, 60), 0.32f);  // 0.4 - 0.2 * 0.4: its own scale
+}
+
 TEST(RegionalInhibition, ReachWrapsAroundTheHeading) {
   const posecell::PoseCellGeometry g = roomGeometry(12.0);  // 72 bins: 9 theta bricks
   ASSERT_EQ(g.ntheta, 72);
@@ -75,7 +92,7 @@ TEST(RegionalInhibition, ReachWrapsAroundTheHeading) {
   field.addValue(40, 40, 70, 0.1f);  // theta brick 8: next to brick 0 across the wrap
   field.addValue(40, 40, 36, 0.1f);  // theta brick 4: out of reach
   posecell::PassWorkspace ws;
-  posecell::inhibitRegionally(field, 0.2f, 1, ws);
+  posecell::inhibitRegionally(field, 0.2f, 1, 0.0f, ws);
   EXPECT_EQ(field.value(40, 40, 70), 0.0f);
   EXPECT_FLOAT_EQ(field.value(40, 40, 36), 0.08f);
 }
@@ -92,7 +109,7 @@ TEST(RegionalInhibition, OnePacketAloneIsTrimmedExactlyAsByTheWholeNetwork) {
   }
   posecell::BrickField global = regional;
   posecell::PassWorkspace ws;
-  posecell::inhibitRegionally(regional, 0.3f, 2, ws);
+  posecell::inhibitRegionally(regional, 0.3f, 2, 0.25f, ws);
   posecell::inhibitGlobally(global, 0.3f * global.maxValue(), ws);
   ASSERT_EQ(regional.activeCellCount(), global.activeCellCount());
   global.forEachActive([&](int x, int y, int t, float v) {
@@ -121,6 +138,7 @@ TEST(CompetingPackets, TwoUnequalPacketsFarApartBothLiveWithoutEvidence) {
   const auto run = [&](int reach) {
     PoseCellParams params;
     params.global_inhibition_reach = reach;
+    params.global_inhibition_floor = 0.25;
     PoseCellNetwork net(flatGrid(14.0), params);
     net.inject(a, 1.0);
     net.inject(b, 0.5);
@@ -137,6 +155,29 @@ TEST(CompetingPackets, TwoUnequalPacketsFarApartBothLiveWithoutEvidence) {
   EXPECT_GT(*wa + *wb, 0.95);
   // Compared with the whole network's maximum (eq. 7 as printed), the weaker one starves.
   EXPECT_FALSE(weightNear(run(0), b).has_value());
+}
+
+// A place far weaker than the tracked packet is a leftover, not a rival: it must fade, or
+// on a large map one that later fits a few scans better takes the belief over (a 10^4 m2
+// campus lost a converged pose that way with a purely regional inhibition).
+TEST(CompetingPackets, AFarWeakerDistantPacketFades) {
+  const Pose2D a{3.0, 3.0, 0.5};
+  const Pose2D b{11.0, 11.0, -2.0};
+  const auto run = [&](double floor) {
+    PoseCellParams params;
+    params.global_inhibition_floor = floor;
+    PoseCellNetwork net(flatGrid(14.0), params);
+    net.inject(a, 1.0);
+    net.inject(b, 0.2);
+    for (int i = 0; i < 300; ++i) net.step({0.0, 0.0, 0.0}, nullptr);
+    return net.lastPacket().heaviest;
+  };
+  ASSERT_EQ(PoseCellParams{}.global_inhibition_floor, 0.25);
+  const HypothesisList kept = run(0.25);
+  ASSERT_TRUE(weightNear(kept, a).has_value());
+  EXPECT_FALSE(weightNear(kept, b).has_value());
+  // Purely regional, it would live on.
+  EXPECT_TRUE(weightNear(run(0.0), b).has_value());
 }
 
 // Twin rooms: every scan fits both alike. A view-cell-like injection on one copy must not

@@ -192,17 +192,18 @@ void inhibitGlobally(DenseVolume& v, double threshold) {
   for (double& a : v.v) a -= std::min(a, threshold);
 }
 
-void inhibitRegionally(DenseVolume& v, double fraction, int reach) {
+void inhibitRegionally(DenseVolume& v, double fraction, int reach, double floor) {
   const int nbt = (v.g.ntheta + kBrickEdge - 1) / kBrickEdge;
   const auto near = [&](int a, int b, bool wraps) {
     const int d = std::abs(a / kBrickEdge - b / kBrickEdge);
     return (wraps ? std::min(d, nbt - d) : d) <= reach;
   };
   const DenseVolume in = v;
+  const double lowest = floor * in.max();
   for (int t = 0; t < v.g.ntheta; ++t) {
     for (int y = 0; y < v.g.ny; ++y) {
       for (int x = 0; x < v.g.nx; ++x) {
-        double m = 0.0;
+        double m = lowest;
         for (int t2 = 0; t2 < v.g.ntheta; ++t2) {
           if (!near(t, t2, true)) continue;
           for (int y2 = 0; y2 < v.g.ny; ++y2) {

@@ -62,8 +62,9 @@ DenseVolume inhibit(const DenseVolume& in, double sigma_xy_cells, double sigma_t
                     double s, double truncation);
 void inhibitGlobally(DenseVolume& v, double threshold);
 /// in - min(in, fraction * M), M the largest cell whose 8x8x8 brick lies within `reach`
-/// bricks of the cell's along x and y and, circularly, along theta.
-void inhibitRegionally(DenseVolume& v, double fraction, int reach);
+/// bricks of the cell's along x and y and, circularly, along theta, and at least floor times
+/// the largest cell of all.
+void inhibitRegionally(DenseVolume& v, double fraction, int reach, double floor);
 void normalize(DenseVolume& v);
 void prune(DenseVolume& v, double fraction);
 

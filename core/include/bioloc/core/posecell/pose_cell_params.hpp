@@ -61,6 +61,15 @@ struct PoseCellParams {
   /// inhibited exactly as by the whole-network maximum. 0: the whole network (eq. 7 as
   /// printed, winner-take-all between packets).
   int global_inhibition_reach = 2;
+  /// @brief With global_inhibition_reach > 0, the nearby maximum a brick is inhibited
+  /// against is never taken below this fraction of the whole network's maximum. Packets
+  /// within this share of the strongest keep their own scale and survive side by side;
+  /// weaker ones are inhibited against the strongest and fade, as in eq. 7. 0: purely
+  /// regional; 1: the whole network (as reach 0). On a 10^4 m2 campus a purely regional
+  /// inhibition let a weak distant place survive the converged packet and later take the
+  /// belief over; 0.1-0.25 holds the pose there and keeps the symmetric hall's four copies,
+  /// 0.5 drops them (docs/POSECELL.md, "Competing packets").
+  double global_inhibition_floor = 0.25;
 
   /// @brief After normalization, cells below this fraction of the maximum are dropped.
   double prune_fraction = 1e-3;

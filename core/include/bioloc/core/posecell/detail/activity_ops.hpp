@@ -14,8 +14,11 @@ void inhibitGlobally(BrickField& field, float threshold, PassWorkspace& workspac
 /// along x, y and theta (theta wraps). Packets farther apart than that do not compete, so
 /// a weaker one is trimmed like a stronger one, in proportion to its own peak, instead of
 /// being starved by the strongest; where every active brick lies within reach of the
-/// maximum this is inhibitGlobally(fraction * max). Bricks left all zero are dropped.
-void inhibitRegionally(BrickField& field, float fraction, int reach, PassWorkspace& workspace);
+/// maximum this is inhibitGlobally(fraction * max). M is never taken below floor times the
+/// whole field's maximum, so packets weaker than that share compete with the strongest as
+/// in eq. 7. Bricks left all zero are dropped.
+void inhibitRegionally(BrickField& field, float fraction, int reach, float floor,
+                       PassWorkspace& workspace);
 
 /// @brief Scales the activity to sum 1 (sum taken in a fixed order). Returns the sum
 /// before scaling; a field summing to 0 (or not finite) is cleared.
