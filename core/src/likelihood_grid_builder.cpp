@@ -12,6 +12,7 @@
 #include "bioloc/core/detail/parallel_loops.hpp"
 #include "bioloc/core/distance_transform.hpp"
 #include "bioloc/core/error.hpp"
+#include "bioloc/core/obstacle_surface.hpp"
 
 namespace bioloc {
 namespace {
@@ -104,7 +105,9 @@ LikelihoodGrid buildLikelihoodField(const OccupancyGrid& map, const LikelihoodFi
   const auto width = static_cast<std::size_t>(g.width);
   // The transform ignores sites that clamp anyway, so cells far from any wall cost little.
   const double site_limit = table.empty() ? std::numeric_limits<double>::infinity() : limit;
-  forEachSquaredDistanceRow(map, site_limit, [&](std::size_t iy, const double* squared) {
+  const OccupancyGrid surface = params.from_surfaces ? obstacleSurface(map) : OccupancyGrid{};
+  const OccupancyGrid& sites = params.from_surfaces ? surface : map;
+  forEachSquaredDistanceRow(sites, site_limit, [&](std::size_t iy, const double* squared) {
     float* out = grid.values.cells.data() + iy * width;
     if (table.empty()) {
       for (std::size_t ix = 0; ix < width; ++ix) out[ix] = value(squared[ix]);

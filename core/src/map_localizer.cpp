@@ -16,7 +16,8 @@ namespace {
 std::unique_ptr<MclLocalizer> makeMcl(const MclParams& p, const OccupancyGrid& map,
                                       SharedLikelihoodGrid& field) {
   validateMclParams(p);
-  field = shareGrid(buildLikelihoodField(map, {p.sigma_hit, p.likelihood_max_dist}));
+  field = shareGrid(
+      buildLikelihoodField(map, {p.sigma_hit, p.likelihood_max_dist, p.field_from_surfaces}));
   return std::make_unique<MclLocalizer>(field, map.freeMask(), p);
 }
 
@@ -33,7 +34,8 @@ std::unique_ptr<PoseCellLocalizer> makePoseCells(const PoseCellSetup& p, const O
   if (p.observation == PoseCellObservation::OccupancyMax) {
     observation = shareGrid(buildOccupancyMaxGrid(map));
   } else if (observation_sigma != p.field.sigma) {
-    observation = shareGrid(buildLikelihoodField(map, {observation_sigma, p.field.max_distance}));
+    observation = shareGrid(buildLikelihoodField(
+        map, {observation_sigma, p.field.max_distance, p.field.from_surfaces}));
   }
   return std::make_unique<PoseCellLocalizer>(std::move(observation), field, map.freeMask(),
                                              p.network);

@@ -2,6 +2,9 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
+#include <cmath>
+
 namespace bioloc {
 namespace {
 
@@ -33,6 +36,15 @@ Eigen::Matrix3d poseCovariance(const FitCurvature& fit, double temperature, cons
   // Symmetric to the last bit, whatever the solver's rounding.
   covariance = (0.5 * (covariance + covariance.transpose())).eval();
   return covariance;
+}
+
+double largestPositionSigma(const Eigen::Matrix3d& covariance) {
+  const double a = covariance(0, 0);
+  const double b = covariance(0, 1);
+  const double c = covariance(1, 1);
+  // The larger root of the 2x2 block's characteristic polynomial.
+  const double largest = 0.5 * (a + c) + std::hypot(0.5 * (a - c), b);
+  return std::sqrt(std::max(largest, 0.0));
 }
 
 }  // namespace bioloc

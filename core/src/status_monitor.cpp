@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "bioloc/core/pose_covariance.hpp"
+
 namespace bioloc {
 
 HypothesisList mergeHypotheses(const HypothesisList& raw, const StatusParams& params) {
@@ -34,6 +36,7 @@ void StatusMonitor::restart() {
   tracked_since_restart_ = false;
   poor_streak_ = 0;
   good_streak_ = 0;
+  unpinned_while_tracking_ = false;
 }
 
 void StatusMonitor::startTracking(const Pose2D& pose) {
@@ -50,9 +53,16 @@ void StatusMonitor::assess(PoseEstimate& estimate, const Pose2D& motion, double 
                     [&](const Hypothesis& h) { return h.weight >= params_.min_share; }));
   const bool poor = poorFit(fit);
   const bool jump = jumped(estimate.pose, motion);
+  const bool determined = largestPositionSigma(estimate.covariance) <= params_.max_tracking_sigma;
   poor_streak_ = poor ? poor_streak_ + 1 : 0;
-  good_streak_ = (!poor && !jump && count == 1) ? good_streak_ + 1 : 0;
-  status_ = decide(count, jump);
+  good_streak_ = (!poor && !jump && count == 1 && determined) ? good_streak_ + 1 : 0;
+  const LocalizationStatus before = status_;
+  status_ = decide(count, jump, determined);
+  // Tracking that went ambiguous only because the pose stopped being determined resumes
+  // as soon as it is determined again: the belief did not change its mind.
+  unpinned_while_tracking_ = status_ == LocalizationStatus::Ambiguous && !determined &&
+                             count == 1 && !jump &&
+                             (before == LocalizationStatus::Tracking || unpinned_while_tracking_);
   merged.truncate(params_.top_k);
   estimate.hypotheses = merged;
   estimate.hypothesis_count = count;
@@ -70,12 +80,14 @@ bool StatusMonitor::jumped(const Pose2D& pose, const Pose2D& motion) const {
   return !samePlace(compose(*previous_, motion), pose, params_.jump_distance, params_.jump_angle);
 }
 
-LocalizationStatus StatusMonitor::decide(std::size_t hypotheses, bool jump) const {
+LocalizationStatus StatusMonitor::decide(std::size_t hypotheses, bool jump, bool determined) const {
   const LocalizationStatus unsettled =
       tracked_since_restart_ ? LocalizationStatus::Lost : LocalizationStatus::Initializing;
   if (hypotheses == 0 || poor_streak_ >= params_.lost_after) return unsettled;
-  if (hypotheses >= 2) return LocalizationStatus::Ambiguous;
-  const bool tracking = status_ == LocalizationStatus::Tracking;
+  // Along a wall that the scan cannot place the robot on, a line of poses fits: a
+  // continuum of hypotheses rather than several.
+  if (hypotheses >= 2 || !determined) return LocalizationStatus::Ambiguous;
+  const bool tracking = status_ == LocalizationStatus::Tracking || unpinned_while_tracking_;
   // A scan or two that fit poorly do not end tracking; a jump does (the belief moved).
   if ((tracking && !jump) || good_streak_ >= params_.confirm_after) {
     return LocalizationStatus::Tracking;

@@ -46,6 +46,7 @@ void validate(const StatusParams& p) {
   check("covariance_temperature", p.covariance_temperature, kTemperature);
   check("odometry_xy_noise", p.odometry_xy_noise, kOdometryNoise, "m/m");
   check("odometry_yaw_noise", p.odometry_yaw_noise, kOdometryNoise, "rad/m");
+  check("max_tracking_sigma", p.max_tracking_sigma, kJumpDistance, "m");
 }
 
 }  // namespace bioloc

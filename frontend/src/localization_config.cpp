@@ -53,6 +53,7 @@ void forEachPoseCellField(PoseCellSetup& s, Visit&& visit) {
   visit("reinitialize_when_dead", p.reinitialize_when_dead);
   visit("field_sigma", s.field.sigma);
   visit("field_max_distance", s.field.max_distance);
+  visit("field_from_surfaces", s.field.from_surfaces);
   visit("observation_field_sigma", s.observation_field_sigma);
   visit("observation_field_min_resolutions", s.observation_field_min_resolutions);
   visit("observation", s.observation);
@@ -114,6 +115,7 @@ void forEachMclField(MclParams& p, Visit&& visit) {
   visit("z_rand", p.z_rand);
   visit("sigma_hit", p.sigma_hit);
   visit("likelihood_max_dist", p.likelihood_max_dist);
+  visit("field_from_surfaces", p.field_from_surfaces);
   visit("max_beams", p.max_beams);
   visit("sensor_model", p.sensor_model);
   visit("global_particles", p.global_particles);
@@ -148,6 +150,7 @@ void forEachStatusField(StatusParams& p, Visit&& visit) {
   visit("covariance_temperature", p.covariance_temperature);
   visit("odometry_xy_noise", p.odometry_xy_noise);
   visit("odometry_yaw_noise", p.odometry_yaw_noise);
+  visit("max_tracking_sigma", p.max_tracking_sigma);
 }
 
 struct EnumName {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bioloc/core/parameter_range.hpp"
+#include "bioloc/core/pose_covariance.hpp"
 #include "bioloc/core/status_monitor.hpp"
 
 namespace bioloc {
@@ -27,8 +28,10 @@ HypothesisList listOf(std::initializer_list<Hypothesis> items) {
   return list;
 }
 
+// A well-placed pose: 5 cm and 0.05 rad standard deviations.
 PoseEstimate belief(std::initializer_list<Hypothesis> raw) {
   PoseEstimate e;
+  e.covariance = Eigen::Vector3d(0.0025, 0.0025, 0.0025).asDiagonal();
   e.hypotheses = listOf(raw);
   if (!e.hypotheses.empty()) e.pose = e.hypotheses.front().pose;
   return e;
@@ -209,6 +212,66 @@ TEST(StatusMonitor, AScatteredBeliefIsLostOnceSomethingWasTracked) {
   EXPECT_EQ(again.status, LocalizationStatus::Lost);
 }
 
+TEST(StatusMonitor, APoseTheScanCannotPlaceAlongAWallIsAmbiguous) {
+  StatusParams p;
+  StatusMonitor monitor(p);
+  monitor.startTracking({0.0, 0.0, 0.0});
+  PoseEstimate along_wall = oneAt(0.0);
+  // 0.7 m along x (the least certain direction is diagonal here), 2 cm across.
+  along_wall.covariance << 0.25, 0.24, 0.0, 0.24, 0.25, 0.0, 0.0, 0.0, 0.001;
+  ASSERT_GT(largestPositionSigma(along_wall.covariance), p.max_tracking_sigma);
+  monitor.assess(along_wall, kStill, 0.9);
+  EXPECT_EQ(along_wall.status, LocalizationStatus::Ambiguous);
+  EXPECT_EQ(along_wall.hypothesis_count, 1u);
+  monitor.assess(along_wall, kStill, 0.9);
+  EXPECT_EQ(along_wall.status, LocalizationStatus::Ambiguous);
+  // Placed again without a jump, the tracked pose resumes at once.
+  PoseEstimate placed = oneAt(0.0);
+  monitor.assess(placed, kStill, 0.9);
+  EXPECT_EQ(placed.status, LocalizationStatus::Tracking);
+}
+
+TEST(StatusMonitor, AnUndeterminedPoseThatJumpsMustBeConfirmedAgain) {
+  StatusParams p;
+  StatusMonitor monitor(p);
+  monitor.startTracking({0.0, 0.0, 0.0});
+  PoseEstimate along_wall = oneAt(0.0);
+  along_wall.covariance(0, 0) = 1.0;
+  monitor.assess(along_wall, kStill, 0.9);
+  ASSERT_EQ(along_wall.status, LocalizationStatus::Ambiguous);
+  // Determined again, but 2 m from where the odometry puts it: a change of mind.
+  for (std::size_t i = 0; i <= p.confirm_after; ++i) {
+    PoseEstimate placed = oneAt(2.0);
+    monitor.assess(placed, kStill, 0.9);
+    EXPECT_EQ(placed.status,
+              i < p.confirm_after ? LocalizationStatus::Ambiguous : LocalizationStatus::Tracking)
+        << i;
+  }
+}
+
+TEST(StatusMonitor, AnUncertainPoseThatStopsFittingIsStillLost) {
+  StatusParams p;
+  StatusMonitor monitor(p);
+  monitor.startTracking({0.0, 0.0, 0.0});
+  PoseEstimate e = oneAt(0.0);
+  monitor.assess(e, kStill, 0.9);
+  for (std::size_t i = 0; i < p.lost_after; ++i) {
+    e = oneAt(0.0);
+    e.covariance = Eigen::Matrix3d::Identity() * 4.0;
+    monitor.assess(e, kStill, 0.05);
+  }
+  EXPECT_EQ(e.status, LocalizationStatus::Lost);
+}
+
+TEST(LargestPositionSigma, IsTheSquareRootOfTheLargerEigenvalue) {
+  Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+  c(0, 0) = 0.04;
+  c(1, 1) = 0.01;
+  EXPECT_DOUBLE_EQ(largestPositionSigma(c), 0.2);
+  c << 0.25, 0.24, 0.0, 0.24, 0.25, 0.0, 0.0, 0.0, 9.0;  // eigenvalues 0.49, 0.01; yaw ignored
+  EXPECT_NEAR(largestPositionSigma(c), 0.7, 1e-12);
+}
+
 TEST(LocalizationStatus, NamesReadBack) {
   for (const LocalizationStatus s : {LocalizationStatus::Initializing, LocalizationStatus::Tracking,
                                      LocalizationStatus::Ambiguous, LocalizationStatus::Lost}) {
@@ -248,6 +311,7 @@ TEST(StatusParams, CovarianceParametersAreChecked) {
           "status.covariance_temperature");
   refused([](StatusParams& p) { p.odometry_xy_noise = -0.1; }, "status.odometry_xy_noise");
   refused([](StatusParams& p) { p.odometry_yaw_noise = 11.0; }, "status.odometry_yaw_noise");
+  refused([](StatusParams& p) { p.max_tracking_sigma = 0.0; }, "status.max_tracking_sigma");
   StatusParams zero_noise;
   zero_noise.odometry_xy_noise = 0.0;
   zero_noise.odometry_yaw_noise = 0.0;

@@ -115,12 +115,16 @@ double lastErrorOfAGlobalStart(const LocalizationConfig& config, std::size_t sca
 }
 
 TEST(ObservationField, TheDefaultGlobalStartConvergesOnTheCampus) {
-  // Converged after 7 scans (1.2 s of log) with the defaults; with the refinement's 0.1 m
-  // field on the 0.1 m map it settles on a wrong place 38-76 m away.
+  // Converged after 3 scans (0.4 s of log) with the defaults. The refinement's 0.1 m field
+  // on the 0.1 m map, measured to every occupied cell (flat inside the filled buildings),
+  // settles on a wrong place 38-76 m away; either the surface field or the wider
+  // observation field alone converges (docs/POSECELL.md).
   constexpr std::size_t kScans = 15;
   EXPECT_LT(lastErrorOfAGlobalStart(localizationPreset("default"), kScans), 0.3);
   LocalizationConfig narrow = localizationPreset("default");
   narrow.posecell.observation_field_min_resolutions = 0.0;
+  EXPECT_LT(lastErrorOfAGlobalStart(narrow, kScans), 0.3);
+  narrow.posecell.field.from_surfaces = false;
   EXPECT_GT(lastErrorOfAGlobalStart(narrow, kScans), 5.0);
 }
 

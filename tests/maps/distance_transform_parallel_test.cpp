@@ -3,8 +3,6 @@
 // strips and row tasks, and the bounded transform exact wherever it promises to be.
 
 #include <gtest/gtest.h>
-#include <tbb/global_control.h>
-#include <tbb/task_arena.h>
 
 #include <cmath>
 #include <cstdint>
@@ -18,20 +16,6 @@
 
 namespace bioloc {
 namespace {
-
-// Runs f on one thread, then on an arena of four (more than the cores of a small machine,
-// so the loops really split), and returns both results.
-template <typename F>
-auto onOneAndFourThreads(F&& f) {
-  decltype(f()) one;
-  {
-    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
-    one = f();
-  }
-  tbb::task_arena arena(4);
-  decltype(f()) four = arena.execute([&] { return f(); });
-  return std::make_pair(std::move(one), std::move(four));
-}
 
 template <typename T>
 void expectSameBits(const Grid2D<T>& a, const Grid2D<T>& b) {
@@ -77,7 +61,7 @@ TEST_P(ParallelDistanceTransform, IsExactAndTheSameOnAnyThreadCount) {
     SCOPED_TRACE(::testing::Message() << c.width << "x" << c.height << " seed " << seed);
     const GridGeometry g{1.5, -2.0, 0.05, c.width, c.height};
     const OccupancyGrid map = test::randomGrid(g, c.density, seed);
-    const auto [one, four] = onOneAndFourThreads([&] { return distanceToOccupied(map); });
+    const auto [one, four] = test::onOneAndFourThreads([&] { return distanceToOccupied(map); });
     expectSameBits(one, four);
     const std::vector<double> squared = bruteForceSquared(map);
     for (std::size_t i = 0; i < squared.size(); ++i) {
@@ -129,7 +113,8 @@ TEST(LikelihoodFieldParallel, EqualsTheGaussianOfTheStoredDistanceOnAnyThreadCou
         LikelihoodFieldParams{0.3, 0.07}, LikelihoodFieldParams{5.0, 200.0}}) {
     SCOPED_TRACE(::testing::Message()
                  << "sigma " << params.sigma << " max " << params.max_distance);
-    const auto [one, four] = onOneAndFourThreads([&] { return buildLikelihoodField(map, params); });
+    const auto [one, four] =
+        test::onOneAndFourThreads([&] { return buildLikelihoodField(map, params); });
     expectSameBits(one.values, four.values);
     const double scale = -1.0 / (2.0 * params.sigma * params.sigma);
     const auto max_f = static_cast<float>(params.max_distance);
@@ -146,7 +131,7 @@ TEST(LikelihoodFieldParallel, EqualsTheGaussianOfTheStoredDistanceOnAnyThreadCou
 TEST(OccupancyMaxGridParallel, IsTheTwoByTwoMaxOnAnyThreadCount) {
   const GridGeometry g{0.3, 0.1, 0.05, 333, 177};
   const OccupancyGrid map = test::randomGrid(g, 0.01, 9);
-  const auto [one, four] = onOneAndFourThreads([&] { return buildOccupancyMaxGrid(map); });
+  const auto [one, four] = test::onOneAndFourThreads([&] { return buildOccupancyMaxGrid(map); });
   expectSameBits(one.values, four.values);
   const GridGeometry& s = one.values.geometry;
   for (int jy = 0; jy < s.height; ++jy) {

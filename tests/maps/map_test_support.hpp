@@ -1,14 +1,17 @@
 #pragma once
 
-// Helpers shared by the maps/ tests: temporary files and random maps.
+// Helpers shared by the maps/ tests: temporary files, random maps, thread counts.
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "bioloc/core/occupancy_grid.hpp"
 
@@ -51,6 +54,20 @@ inline OccupancyGrid randomGrid(const GridGeometry& geometry, double occupied, s
     }
   }
   return grid;
+}
+
+/// Runs f on one thread, then on an arena of four (more than the cores of a small machine,
+/// so the loops really split), and returns both results.
+template <typename F>
+auto onOneAndFourThreads(F&& f) {
+  decltype(f()) one;
+  {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = f();
+  }
+  tbb::task_arena arena(4);
+  decltype(f()) four = arena.execute([&] { return f(); });
+  return std::make_pair(std::move(one), std::move(four));
 }
 
 }  // namespace bioloc::test

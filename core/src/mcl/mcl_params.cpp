@@ -61,6 +61,7 @@ MclParams mclPreset(std::string_view name) {
     params.global_tempering_ess = 0.0;
     params.relocalize_drop = 0.0;
     params.relocalize_from_prior = false;
+    params.field_from_surfaces = false;
     return params;
   }
   throw ConfigError("unknown MCL preset '" + std::string(name) +

@@ -9,10 +9,15 @@ namespace bioloc {
 struct LikelihoodFieldParams {
   double sigma = 0.2;         ///< metres, standard deviation of the endpoint error; > 0
   double max_distance = 2.0;  ///< metres, distances beyond this count as this; > 0
+  /// Distances to the obstacles' surface (obstacleSurface), not to any Occupied cell: the
+  /// field then peaks on the face of a filled obstacle instead of being flat inside it.
+  /// false = AMCL's field.
+  bool from_surfaces = false;
 };
 
 /// @brief The likelihood field: exp(-d^2 / (2 sigma^2)) per cell, d the distance to the
-/// nearest Occupied cell clamped to max_distance, over the map's own geometry.
+/// nearest Occupied cell (of the obstacles' surface, with from_surfaces) clamped to
+/// max_distance, over the map's own geometry.
 ///
 /// Endpoints off the map score exp(-max_distance^2 / (2 sigma^2)), as if far from any wall.
 /// @throws ConfigError when sigma or max_distance is not a positive finite number.

@@ -22,7 +22,7 @@ struct PoseCellSetup {
   PoseCellParams network;
   /// The likelihood field used by the observation update (when LikelihoodField) and by the
   /// sub-cell refinement.
-  LikelihoodFieldParams field{0.1, 1.0};
+  LikelihoodFieldParams field{0.1, 1.0, true};
   /// m: with a likelihood-field observation, the σ of a field of its own for the
   /// observation update (field.max_distance as its reach), while the refinement keeps
   /// `field`; 0 (default) reads `field` for both. A field as narrow as a cell can make

@@ -32,4 +32,9 @@ inline constexpr double kFitInformationFloor = 1e-6;
 [[nodiscard]] Eigen::Matrix3d poseCovariance(const FitCurvature& fit, double temperature,
                                              const Pose2D& pose, const HypothesisList& hypotheses);
 
+/// @brief The standard deviation (m) of the position along its least certain direction:
+/// the square root of the largest eigenvalue of the covariance's x-y block (0 for a
+/// block that is not positive, which no poseCovariance gives).
+[[nodiscard]] double largestPositionSigma(const Eigen::Matrix3d& covariance);
+
 }  // namespace bioloc

@@ -17,7 +17,7 @@ namespace bioloc {
 
 /// @brief Gives every estimate of one localizer its status, by the rules of
 /// docs/CONFIDENCE.md, from what any method can say: the hypotheses, the scan's fit at the
-/// estimate, and whether the estimate followed the odometry.
+/// estimate, its covariance, and whether the estimate followed the odometry.
 ///
 /// One monitor follows one localizer, update by update.
 class StatusMonitor {
@@ -32,8 +32,8 @@ class StatusMonitor {
   void startTracking(const Pose2D& pose);
 
   /// @brief Sets `estimate`'s status, hypothesis_count and (merged, top_k) hypotheses from
-  /// its raw hypotheses, given the odometry `motion` of this update and the scan's `fit`
-  /// at estimate.pose.
+  /// its raw hypotheses and covariance, given the odometry `motion` of this update and the
+  /// scan's `fit` at estimate.pose.
   void assess(PoseEstimate& estimate, const Pose2D& motion, double fit);
 
   /// @brief The running fit of the scans seen while tracking (0 before the first).
@@ -43,13 +43,14 @@ class StatusMonitor {
   // The steps of assess(), in order.
   [[nodiscard]] bool poorFit(double fit) const;
   [[nodiscard]] bool jumped(const Pose2D& pose, const Pose2D& motion) const;
-  [[nodiscard]] LocalizationStatus decide(std::size_t hypotheses, bool jump) const;
+  [[nodiscard]] LocalizationStatus decide(std::size_t hypotheses, bool jump, bool determined) const;
   void remember(const PoseEstimate& estimate, bool poor);
 
   StatusParams params_;
   LocalizationStatus status_ = LocalizationStatus::Initializing;
   std::optional<Pose2D> previous_;  // the last output pose, if any
   bool tracked_since_restart_ = false;
+  bool unpinned_while_tracking_ = false;  // ambiguous only for want of a determined pose
   std::size_t poor_streak_ = 0;
   std::size_t good_streak_ = 0;
   double baseline_ = 0.0;

@@ -48,6 +48,13 @@ struct StatusParams {
   double odometry_xy_noise = 0.05;
   /// @brief The same for the heading (rad per metre of motion).
   double odometry_yaw_noise = 0.2;
+  /// @brief A pose whose covariance leaves its position this uncertain (m, standard
+  /// deviation along the least certain direction) is not tracked but `ambiguous`: the scan
+  /// fixes it across a long wall, not along it, so a line of poses fits it as well. On the
+  /// bundled campus the estimate drifts 0.5 m along a 30 m wall, with a standard deviation
+  /// of tens of metres along it; no pose of the indoor cases exceeds 0.3 m
+  /// (docs/CONFIDENCE.md).
+  double max_tracking_sigma = 0.5;
 };
 
 /// @brief Checks every status parameter against its range (docs/PARAMETERS.md).

@@ -56,7 +56,11 @@ struct MclParams {
   double z_rand = 0.5;               ///< [z_rand] weight of the uniform 1/range_max component
   double sigma_hit = 0.2;            ///< [sigma_hit] metres, std dev of the hit Gaussian
   double likelihood_max_dist = 2.0;  ///< [laser_likelihood_max_dist] metres, distance cap
-  std::size_t max_beams = 60;        ///< [max_beams] beams used per scan (evenly spaced)
+  /// Whether the likelihood field measures distances to the obstacles' surface
+  /// (LikelihoodFieldParams::from_surfaces) rather than to any occupied cell, as AMCL does.
+  /// On a campus of filled buildings AMCL's field is flat inside them (docs/MCL.md).
+  bool field_from_surfaces = true;
+  std::size_t max_beams = 60;  ///< [max_beams] beams used per scan (evenly spaced)
   MclSensorModel sensor_model = MclSensorModel::Product;  ///< how beam likelihoods combine
 
   /// Particles of a global start (beyond AMCL, which starts with max_particles): the set
