@@ -27,6 +27,7 @@
 #include "bioloc/core/localizer_config.hpp"
 #include "bioloc/core/map_localizer.hpp"
 #include "bioloc/core/mcl/free_space_sampler.hpp"
+#include "bioloc/core/obstacle_surface.hpp"
 #include "bioloc/core/posecell/activity_init.hpp"
 #include "bioloc/core/posecell/pose_cell_localizer.hpp"
 #include "bioloc/core/posecell/pose_cell_network.hpp"
@@ -125,6 +126,12 @@ void BM_LikelihoodField(benchmark::State& state) {
   for (auto _ : state) {
     benchmark::DoNotOptimize(bioloc::buildLikelihoodField(largeMap(), params));
   }
+  setCounters(state);
+}
+
+void BM_ObstacleSurface(benchmark::State& state) {
+  const auto limit = threadLimit(state);
+  for (auto _ : state) benchmark::DoNotOptimize(bioloc::obstacleSurface(largeMap()));
   setCounters(state);
 }
 
@@ -317,6 +324,7 @@ void threadsAndMethods(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_DistanceTransform)->Apply(threads);
 BENCHMARK(BM_LikelihoodField)->Apply(threads);
+BENCHMARK(BM_ObstacleSurface)->Apply(threads);
 BENCHMARK(BM_OccupancyMaxGrid)->Apply(threads);
 BENCHMARK(BM_FreeMask)->Apply(threads);
 BENCHMARK(BM_PoseCellNetwork)->Apply(threads);
