@@ -29,7 +29,7 @@
 
 namespace {
 
-constexpr std::size_t kMaxScans = 50;  // the campus converges in 7 (1.2 s of log)
+constexpr std::size_t kMaxScans = 50;  // the campus converges in 3 (0.4 s of log)
 constexpr double kConvergedXy = 0.3;   // metres
 constexpr double kConvergedTheta = 0.1;
 
