@@ -77,7 +77,7 @@ void BM_PoseCovariance(benchmark::State& state) {
     for (std::size_t k = 0; k < s->scans.size(); ++k) {
       const bioloc::FitCurvature c =
           bioloc::fitCurvature(*s->field, s->poses[k], s->end_x[k], s->end_y[k]);
-      benchmark::DoNotOptimize(bioloc::poseCovariance(c, 0.1, s->poses[k], one));
+      benchmark::DoNotOptimize(bioloc::poseCovariance(c, 0.1, s->poses[k], one, 0.05));
     }
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(s->scans.size()));

@@ -111,9 +111,9 @@ PoseEstimate MapLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
   }
   const double fit = (*fit_)(estimate.pose, scan);
   // The engine's hypotheses as it raised them (before the monitor merges them).
-  estimate.covariance =
-      poseCovariance(fitCurvature(*field_, estimate.pose, fit_->endpointsX(), fit_->endpointsY()),
-                     covariance_temperature_, estimate.pose, estimate.hypotheses);
+  estimate.covariance = poseCovariance(
+      fitCurvature(*field_, estimate.pose, fit_->endpointsX(), fit_->endpointsY()),
+      covariance_temperature_, estimate.pose, estimate.hypotheses, field_->geometry().resolution);
   monitor_.assess(estimate, motion, fit);
   last_ = estimate;
   return estimate;

@@ -31,8 +31,11 @@ Eigen::Matrix3d hypothesisSpread(const Pose2D& pose, const HypothesisList& hypot
 }  // namespace
 
 Eigen::Matrix3d poseCovariance(const FitCurvature& fit, double temperature, const Pose2D& pose,
-                               const HypothesisList& hypotheses) {
+                               const HypothesisList& hypotheses, double map_resolution) {
   Eigen::Matrix3d covariance = fitCovariance(fit, temperature) + hypothesisSpread(pose, hypotheses);
+  const double quantization = map_resolution * map_resolution / 12.0;
+  covariance(0, 0) += quantization;
+  covariance(1, 1) += quantization;
   // Symmetric to the last bit, whatever the solver's rounding.
   covariance = (0.5 * (covariance + covariance.transpose())).eval();
   return covariance;

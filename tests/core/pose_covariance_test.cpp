@@ -65,7 +65,7 @@ Endpoints endpointsNearWalls(const Pose2D& pose, bool corner) {
 Eigen::Matrix3d covarianceAt(bool corner, const Pose2D& pose) {
   const LikelihoodGrid field = corridorField(corner);
   const Endpoints e = endpointsNearWalls(pose, corner);
-  return poseCovariance(fitCurvature(field, pose, e.x, e.y), kTemperature, pose, {});
+  return poseCovariance(fitCurvature(field, pose, e.x, e.y), kTemperature, pose, {}, 0.0);
 }
 
 TEST(PoseCovariance, ACorridorIsUncertainAlongItsLength) {
@@ -98,12 +98,13 @@ TEST(PoseCovariance, ScalesWithTheTemperatureAndTheResidual) {
   EXPECT_GT(fit.mean_squared_residual, 0.0);
   EXPECT_LT(fit.mean_squared_residual, 0.1);  // every endpoint within 2 cm of a wall
   EXPECT_EQ(fit.endpoints, e.x.size());
-  const Eigen::Matrix3d once = poseCovariance(fit, 0.1, pose, {});
-  const Eigen::Matrix3d twice = poseCovariance(fit, 0.2, pose, {});
+  const Eigen::Matrix3d once = poseCovariance(fit, 0.1, pose, {}, 0.0);
+  const Eigen::Matrix3d twice = poseCovariance(fit, 0.2, pose, {}, 0.0);
   EXPECT_NEAR(twice(0, 0), 2.0 * once(0, 0), 1e-12 * once(0, 0));
   FitCurvature worse = fit;
   worse.mean_squared_residual *= 4.0;
-  EXPECT_NEAR(poseCovariance(worse, 0.1, pose, {})(1, 1), 4.0 * once(1, 1), 1e-12 * once(1, 1));
+  EXPECT_NEAR(poseCovariance(worse, 0.1, pose, {}, 0.0)(1, 1), 4.0 * once(1, 1),
+              1e-12 * once(1, 1));
 }
 
 TEST(PoseCovariance, AScanWithNoWallInReachSaysNothing) {
@@ -117,7 +118,7 @@ TEST(PoseCovariance, AScanWithNoWallInReachSaysNothing) {
   const std::vector<double> far_y{0.0, 0.0, 0.0};
   const FitCurvature flat = fitCurvature(field, {5.0, 2.0, 0.0}, far_x, far_y);
   for (const FitCurvature& f : {none, flat}) {
-    const Eigen::Matrix3d c = poseCovariance(f, kTemperature, {5.0, 2.0, 0.0}, {});
+    const Eigen::Matrix3d c = poseCovariance(f, kTemperature, {5.0, 2.0, 0.0}, {}, 0.0);
     EXPECT_TRUE(c.allFinite());
     EXPECT_GT(c(0, 0), 1e3);  // metres of standard deviation: unknown
     EXPECT_GT(c(2, 2), 1e3);
@@ -132,15 +133,31 @@ TEST(PoseCovariance, ABeliefSplitBetweenTwoPlacesCoversBoth) {
   HypothesisList split;
   split.push_back({{5.0, 2.0, 0.0}, Eigen::Matrix3d::Identity(), 0.5});
   split.push_back({{7.0, 2.0, 0.0}, Eigen::Matrix3d::Identity(), 0.5});
-  const Eigen::Matrix3d sharp = poseCovariance(fit, kTemperature, pose, {});
-  const Eigen::Matrix3d c = poseCovariance(fit, kTemperature, pose, split);
+  const Eigen::Matrix3d sharp = poseCovariance(fit, kTemperature, pose, {}, 0.0);
+  const Eigen::Matrix3d c = poseCovariance(fit, kTemperature, pose, split, 0.0);
   // The other place, 2 m off with half the weight: 0.5 * 2² = 2 m² more along x.
   EXPECT_NEAR(c(0, 0) - sharp(0, 0), 2.0, 1e-9);
   EXPECT_NEAR(c(1, 1), sharp(1, 1), 1e-12);
   // One hypothesis at the pose adds nothing.
   HypothesisList one;
   one.push_back({pose, Eigen::Matrix3d::Identity(), 0.9});
-  EXPECT_EQ(poseCovariance(fit, kTemperature, pose, one), sharp);
+  EXPECT_EQ(poseCovariance(fit, kTemperature, pose, one, 0.0), sharp);
+}
+
+// The map's cells place each wall only to within a cell: res² / 12 on each position
+// axis, whatever the fit says, and nothing on the heading.
+TEST(PoseCovariance, AddsTheMapsQuantizationToThePosition) {
+  const Pose2D pose{5.0, 2.0, 0.0};
+  const LikelihoodGrid field = corridorField(true);
+  const Endpoints e = endpointsNearWalls(pose, true);
+  const FitCurvature fit = fitCurvature(field, pose, e.x, e.y);
+  const Eigen::Matrix3d without = poseCovariance(fit, kTemperature, pose, {}, 0.0);
+  const Eigen::Matrix3d with = poseCovariance(fit, kTemperature, pose, {}, 0.1);
+  const Eigen::Matrix3d added = with - without;
+  EXPECT_NEAR(added(0, 0), 0.01 / 12.0, 1e-15);
+  EXPECT_NEAR(added(1, 1), 0.01 / 12.0, 1e-15);
+  EXPECT_EQ(added(2, 2), 0.0);
+  EXPECT_EQ(added(0, 1), 0.0);
 }
 
 }  // namespace
