@@ -14,6 +14,7 @@
 #include "bioloc/core/error.hpp"
 #include "bioloc/frontend/case_directory.hpp"
 #include "bioloc/frontend/localization_run.hpp"
+#include "bioloc/frontend/run_cost_json.hpp"
 #include "bioloc/frontend/run_status_records.hpp"
 #include "bioloc/frontend/status_log.hpp"
 #include "bioloc/frontend/tum_io.hpp"
@@ -159,27 +160,16 @@ void printReport(const LocalizeOptions& o, const LocalizationRunOptions& run,
         "hypotheses injected\n",
         r.view_cells, v.extractions, v.recognitions, v.injections);
   }
+  if (r.map_searches > 0) {
+    std::printf("%s: the scan stopped fitting; searched the map %zu times, %zu places injected\n",
+                o.method.c_str(), r.map_searches, r.map_search_injections);
+  }
 }
 
 void writeSummaryJson(const LocalizeOptions& o, const LocalizationRunResult& r) {
-  const double ms_per_update =
-      r.updates > 0 ? 1e3 * r.update_seconds / static_cast<double>(r.updates) : 0.0;
-  const double scans_per_s =
-      r.wall_seconds > 0 ? static_cast<double>(r.scans) / r.wall_seconds : 0.0;
-  const nlohmann::json j = {{"method", o.method},
-                            {"scans", r.scans},
-                            {"updates", r.updates},
-                            {"wall_s", r.wall_seconds},
-                            {"setup_s", r.setup_seconds},
-                            {"update_s", r.update_seconds},
-                            {"ms_per_update", ms_per_update},
-                            {"scans_per_s", scans_per_s},
-                            {"threads", threadsInEffect()},
-                            {"reinitializations", r.reinitializations},
-                            {"view_cells", r.view_cells},
-                            {"landmark_extractions", r.view_cell_stats.extractions},
-                            {"landmark_recognitions", r.view_cell_stats.recognitions},
-                            {"injections", r.view_cell_stats.injections}};
+  nlohmann::json j = runCostToJson(r);
+  j["method"] = o.method;
+  j["threads"] = threadsInEffect();
   io::writeFileAtomically(o.summary_json, j.dump(2) + '\n');
 }
 

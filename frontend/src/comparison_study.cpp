@@ -8,6 +8,7 @@
 #include "bioloc/frontend/case_directory.hpp"
 #include "bioloc/frontend/cue_visibility.hpp"
 #include "bioloc/frontend/evaluation_json.hpp"
+#include "bioloc/frontend/run_cost_json.hpp"
 #include "bioloc/frontend/run_status_records.hpp"
 #include "bioloc/frontend/status_log.hpp"
 #include "bioloc/frontend/tum_io.hpp"
@@ -30,22 +31,6 @@ void writeErrorsCsv(const fs::path& path, const std::vector<PoseError>& errors) 
     out.write(line);
   }
   out.commit();
-}
-
-nlohmann::json costToJson(const LocalizationRunResult& c) {
-  const double updates = static_cast<double>(c.updates);
-  return {{"scans", c.scans},
-          {"updates", c.updates},
-          {"wall_s", c.wall_seconds},
-          {"setup_s", c.setup_seconds},
-          {"update_s", c.update_seconds},
-          {"ms_per_update", c.updates > 0 ? 1e3 * c.update_seconds / updates : 0.0},
-          {"scans_per_s", c.wall_seconds > 0 ? static_cast<double>(c.scans) / c.wall_seconds : 0.0},
-          {"reinitializations", c.reinitializations},
-          {"view_cells", c.view_cells},
-          {"landmark_extractions", c.view_cell_stats.extractions},
-          {"landmark_recognitions", c.view_cell_stats.recognitions},
-          {"injections", c.view_cell_stats.injections}};
 }
 
 // What `evaluate --status` reads, from the file as written and the case's meta.json.
@@ -171,7 +156,7 @@ void writeComparisonJson(const fs::path& path, const fs::path& case_dir,
       j["run"] = r.run + 1;
       j["seed"] = r.seed;
       j["estimate"] = r.estimate.filename().string();
-      j["cost"] = costToJson(r.cost);
+      j["cost"] = runCostToJson(r.cost);
       j["status"] = statusToJson(r.status_report);
       ms += j["cost"]["ms_per_update"].get<double>();
       ++n;

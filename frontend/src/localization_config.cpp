@@ -50,6 +50,10 @@ void forEachPoseCellField(PoseCellSetup& s, Visit&& visit) {
   visit("refinement_iterations", p.refinement_iterations);
   visit("refinement_gate_xy", p.refinement_gate_xy);
   visit("refinement_gate_theta", p.refinement_gate_theta);
+  visit("relocalize_below_fit", p.relocalize_below_fit);
+  visit("relocalize_after", p.relocalize_after);
+  visit("relocalize_places", p.relocalize_places);
+  visit("relocalize_energy", p.relocalize_energy);
   visit("reinitialize_when_dead", p.reinitialize_when_dead);
   visit("field_sigma", s.field.sigma);
   visit("field_max_distance", s.field.max_distance);

@@ -82,6 +82,8 @@ LocalizationRunResult& LocalizationRunLoop::finish() {
   result_.update_seconds = driver_.updateSeconds();
   result_.reinitializations = localizer_->reinitializations();
   if (const PoseCellLocalizer* posecell = localizer_->poseCells()) {
+    result_.map_searches = posecell->mapSearches();
+    result_.map_search_injections = posecell->mapSearchInjections();
     if (const ViewCellRelocalizer* v = posecell->viewCells()) {
       result_.view_cells = v->cells().size();
       result_.view_cell_stats = v->stats();

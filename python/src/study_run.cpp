@@ -51,6 +51,8 @@ void registerStudyRun(py::module_& m) {
         out["landmark_extractions"] = r.view_cell_stats.extractions;
         out["landmark_recognitions"] = r.view_cell_stats.recognitions;
         out["injections"] = r.view_cell_stats.injections;
+        out["map_searches"] = r.map_searches;
+        out["map_search_injections"] = r.map_search_injections;
         return out;
       },
       py::arg("map"), py::arg("log_path"), py::arg("method") = "posecell",
@@ -64,8 +66,9 @@ void registerStudyRun(py::module_& m) {
       "trajectory (the structured array localize_log returns), scans, updates,\n"
       "odometry_messages, wall_s (whole run, reading the log included), setup_s (grids and\n"
       "initialization), update_s (inside the localizer's updates), reinitializations,\n"
-      "skipped_laser_messages, view_cells, landmark_extractions, landmark_recognitions and\n"
-      "injections: the figures `bioloc compare` writes into results.json.");
+      "skipped_laser_messages, view_cells, landmark_extractions, landmark_recognitions,\n"
+      "injections, map_searches and map_search_injections: the figures `bioloc compare`\n"
+      "writes into results.json.");
 
   m.def(
       "config_yaml",

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <utility>
 
 #include "bioloc/core/error.hpp"
@@ -98,7 +99,43 @@ PoseEstimate PoseCellLocalizer::update(const Pose2D& motion, const LaserScan& sc
     timings_.total_ms += timings_.refinement_ms;
   }
   consultViewCells(scan);
+  relocalizeFromMap(scan);
   return output_;
+}
+
+namespace {
+
+// A place within this of a held hypothesis is that hypothesis (the status monitor's
+// merge_distance and merge_angle).
+constexpr double kHeldPlaceDistance = 0.5;
+constexpr double kHeldPlaceAngle = 0.5;
+
+}  // namespace
+
+void PoseCellLocalizer::relocalizeFromMap(const LaserScan& scan) {
+  const PoseCellParams& p = network_.params();
+  if (p.relocalize_places == 0 || !(p.relocalize_below_fit > 0.0)) return;
+  if (!p.refinement && !view_cells_) {
+    fit_ = refiner_.refine(output_.pose, scan, p.max_beams, 0, 0.0, 0.0).start_score;
+  }
+  poor_fit_streak_ = fit_ < p.relocalize_below_fit ? poor_fit_streak_ + 1 : 0;
+  if (poor_fit_streak_ < p.relocalize_after) return;
+  poor_fit_streak_ = 0;
+  ++map_searches_;
+  const std::vector<PoseCellNetwork::FittingPlace> places = network_.searchPlaces(
+      scan, free_cells_, p.relocalize_places, kHeldPlaceDistance, kHeldPlaceAngle);
+  if (places.empty()) return;
+  const double best = places.front().score;
+  for (const PoseCellNetwork::FittingPlace& place : places) {
+    const bool held =
+        std::any_of(output_.hypotheses.begin(), output_.hypotheses.end(), [&](const Hypothesis& h) {
+          return samePlace(h.pose, place.pose, kHeldPlaceDistance, kHeldPlaceAngle);
+        });
+    if (held || !(best > 0.0)) continue;
+    network_.inject(place.pose,
+                    p.relocalize_energy * std::pow(place.score / best, p.observation_gamma));
+    ++map_search_injections_;
+  }
 }
 
 void PoseCellLocalizer::consultViewCells(const LaserScan& scan) {

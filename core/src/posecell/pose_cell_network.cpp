@@ -63,11 +63,7 @@ std::size_t PoseCellNetwork::startGlobal(const std::vector<std::uint8_t>& free_c
       free_xy * static_cast<std::size_t>(geometry_.ntheta) <= params_.global_start_search_above) {
     return initializeUniform(free_cells);
   }
-  if (!global_search_ready_) {
-    global_search_ = posecell::GlobalStartSearch(observation_.grid(), observation_, geometry_);
-    global_search_ready_ = true;
-  }
-  global_search_.setFreeCells(free_cells);
+  prepareSearch(free_cells);
   field_.clear();
   const std::size_t count =
       global_search_.freeCellsXY() * static_cast<std::size_t>(geometry_.ntheta);
@@ -76,6 +72,44 @@ std::size_t PoseCellNetwork::startGlobal(const std::vector<std::uint8_t>& free_c
   // The value initializeUniformActivity() gives every free cell.
   uniform_value_ = count == 0 ? 0.0f : static_cast<float>(1.0 / static_cast<double>(count));
   return count;
+}
+
+void PoseCellNetwork::prepareSearch(const std::vector<std::uint8_t>& free_cells) {
+  if (!global_search_ready_) {
+    global_search_ = posecell::GlobalStartSearch(observation_.grid(), observation_, geometry_);
+    global_search_ready_ = true;
+  }
+  global_search_.setFreeCells(free_cells);
+  search_has_free_cells_ = true;
+}
+
+std::vector<PoseCellNetwork::FittingPlace> PoseCellNetwork::searchPlaces(
+    const LaserScan& scan, const std::vector<std::uint8_t>& free_cells, std::size_t max_places,
+    double distance, double angle) {
+  // The localizer's free cells never change, so they are set once.
+  if (!search_has_free_cells_) prepareSearch(free_cells);
+  std::vector<FittingPlace> places;
+  std::vector<posecell::ScoredCell> ranked;
+  const double ratio = std::pow(params_.global_start_floor, 1.0 / params_.observation_gamma);
+  if (max_places == 0 ||
+      !global_search_.run(observation_, scan, params_.max_beams, ratio, kSearchCells, ranked)) {
+    return places;
+  }
+  // Best first; ties keep the search's (theta, y, x) order, so the list is deterministic.
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const posecell::ScoredCell& a, const posecell::ScoredCell& b) {
+                     return a.score > b.score;
+                   });
+  for (const posecell::ScoredCell& c : ranked) {
+    const Pose2D pose = geometry_.centerPose(c.ix, c.iy, c.itheta);
+    const bool known = std::any_of(places.begin(), places.end(), [&](const FittingPlace& p) {
+      return samePlace(p.pose, pose, distance, angle);
+    });
+    if (known) continue;
+    places.push_back({pose, static_cast<double>(c.score)});
+    if (places.size() == max_places) break;
+  }
+  return places;
 }
 
 posecell::ObservationOutcome PoseCellNetwork::observeGlobalStart(const LaserScan& scan) {

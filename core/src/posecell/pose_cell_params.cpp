@@ -38,6 +38,10 @@ constexpr ParameterRange kRefinementIterations{0.0, 100.0};
 constexpr ParameterRange kRefinementGateXy{0.0, 10.0};
 constexpr ParameterRange kRefinementGateTheta{0.0, kPi};
 
+constexpr ParameterRange kRelocalizeAfter{1.0, 1000.0};
+constexpr ParameterRange kRelocalizePlaces{0.0, 16.0};
+constexpr ParameterRange kRelocalizeEnergy{0.0, 1.0, true};
+
 constexpr ParameterSection check{"posecell"};
 
 }  // namespace
@@ -75,6 +79,10 @@ void validate(const PoseCellParams& p) {
   check("refinement_iterations", p.refinement_iterations, kRefinementIterations);
   check("refinement_gate_xy", p.refinement_gate_xy, kRefinementGateXy, "m");
   check("refinement_gate_theta", p.refinement_gate_theta, kRefinementGateTheta, "rad");
+  check("relocalize_below_fit", p.relocalize_below_fit, kUnitFraction);
+  check("relocalize_after", static_cast<double>(p.relocalize_after), kRelocalizeAfter, "updates");
+  check("relocalize_places", static_cast<double>(p.relocalize_places), kRelocalizePlaces);
+  check("relocalize_energy", p.relocalize_energy, kRelocalizeEnergy);
 }
 
 PoseCellParams poseCellPreset(std::string_view name) {
@@ -96,6 +104,7 @@ PoseCellParams poseCellPreset(std::string_view name) {
     // so a global start is not wiped out by the very first decay.
     p.global_inhibition = 1e-7;
     p.refinement = false;
+    p.relocalize_places = 0;
     return p;
   }
   throw ConfigError("unknown pose-cell preset '" + std::string(name) + "' (known: default, paper)");

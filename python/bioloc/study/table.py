@@ -25,7 +25,7 @@ STATISTICS = ("mean_dist", "rmse_dist", "max_dist", "mean_abs_dx", "mean_abs_dy"
 METRICS = (*STATISTICS, *(f"ac_{s}" for s in STATISTICS), "converged", "time_to_converge_s",
            "coverage", "unmatched", "missing_groundtruth", "kidnaps", "kidnaps_recovered")
 COUNTS = ("scans", "updates", "reinitializations", "view_cells", "landmark_recognitions",
-          "injections")
+          "injections", "map_searches", "map_search_injections")
 #: Measured, so they differ from run to run; --no-timing leaves them out.
 COST = ("ms_per_update", "scans_per_s", "wall_s", "setup_s", "update_s", "task_s",
         "peak_rss_mb", "worker")

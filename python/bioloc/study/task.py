@@ -17,7 +17,7 @@ import time
 from collections import OrderedDict
 from pathlib import Path
 
-from .table import metrics_from_evaluation
+from .table import COUNTS, metrics_from_evaluation
 
 _maps: "OrderedDict[str, object]" = OrderedDict()
 _MAPS_KEPT = 4
@@ -118,8 +118,7 @@ def execute(task: dict, shipped: dict[str, bytes] | None = None) -> dict:
         row["status"] = "ok"
         row["error"] = None
         row.update(metrics_from_evaluation(ev))
-        for k in ("scans", "updates", "reinitializations", "view_cells",
-                  "landmark_recognitions", "injections"):
+        for k in COUNTS:
             row[k] = result[k]
         updates = result["updates"]
         row["ms_per_update"] = 1e3 * result["update_s"] / updates if updates else 0.0

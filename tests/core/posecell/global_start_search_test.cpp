@@ -441,5 +441,31 @@ TEST(GlobalStartSearch, LocalizerRunIsTheSameForOneAndTwoThreads) {
   EXPECT_EQ(one, run(2));
 }
 
+// searchPlaces (the pose cells' relocalization from the map): the search of a global start,
+// run on a held belief without touching it, ranks the true pose first.
+TEST(SearchPlaces, FindsTheTruePoseFirstAndLeavesTheBeliefAlone) {
+  for (const std::uint32_t seed : {3u, 9u, 21u}) {
+    const RandomWorld w = makeWorld(seed, 0.05, 0.0f);
+    PoseCellNetwork net(w.field, searchingParams());
+    const Pose2D elsewhere{w.truth.x + 1.0, w.truth.y, w.truth.theta};
+    net.inject(elsewhere, 1.0);
+    const std::size_t held = net.activity().activeCellCount();
+    const std::vector<PoseCellNetwork::FittingPlace> places =
+        net.searchPlaces(w.scan, freeCells(net.geometry(), w.free), 3, 0.5, 0.5);
+    ASSERT_FALSE(places.empty()) << seed;
+    EXPECT_LT(std::hypot(places.front().pose.x - w.truth.x, places.front().pose.y - w.truth.y),
+              0.15)
+        << seed;
+    EXPECT_LT(std::abs(wrapAngle(places.front().pose.theta - w.truth.theta)), 0.1) << seed;
+    for (std::size_t i = 1; i < places.size(); ++i) {
+      EXPECT_LE(places[i].score, places[i - 1].score);
+      for (std::size_t j = 0; j < i; ++j) {
+        EXPECT_FALSE(samePlace(places[i].pose, places[j].pose, 0.5, 0.5)) << i << " " << j;
+      }
+    }
+    EXPECT_EQ(net.activity().activeCellCount(), held);
+  }
+}
+
 }  // namespace
 }  // namespace bioloc::posecell

@@ -78,8 +78,10 @@ struct LocalizationRunResult {
   std::optional<carmen::LaserType> laser_type;
   /// Laser messages of the other types, skipped (a warning for the CLI when not 0).
   std::size_t skipped_laser_messages = 0;
-  std::size_t view_cells = 0;                 ///< pose cells: view cells loaded (and registered)
-  ViewCellStats view_cell_stats;              ///< pose cells: what the view cells did
+  std::size_t view_cells = 0;     ///< pose cells: view cells loaded (and registered)
+  ViewCellStats view_cell_stats;  ///< pose cells: what the view cells did
+  std::size_t map_searches = 0;   ///< pose cells: searches of the map for a poorly fitting scan
+  std::size_t map_search_injections = 0;      ///< pose cells: places those searches injected
   std::vector<ViewCellInjection> injections;  ///< pose cells: every injection, in order
 };
 

@@ -82,6 +82,10 @@ class PoseCellLocalizer final : public Localizer {
   [[nodiscard]] const std::optional<ReinitializationEvent>& lastReinitialization() const {
     return last_reinitialization_;
   }
+  /// @brief Searches of the map for the scan (relocalize_below_fit) so far.
+  [[nodiscard]] std::size_t mapSearches() const { return map_searches_; }
+  /// @brief Places those searches injected, in all.
+  [[nodiscard]] std::size_t mapSearchInjections() const { return map_search_injections_; }
   /// @brief update() calls so far.
   [[nodiscard]] std::size_t updateCount() const { return updates_; }
   /// @brief Stage timings of the last update (refinement included).
@@ -99,6 +103,9 @@ class PoseCellLocalizer final : public Localizer {
   // The packet as the new raw and output estimate, before any refinement.
   void adoptPacket(const posecell::PacketEstimate& packet);
   void consultViewCells(const LaserScan& scan);
+  // relocalize_below_fit: counts poorly fitting updates, and after relocalize_after of
+  // them injects the places a search of the whole map finds for the scan.
+  void relocalizeFromMap(const LaserScan& scan);
 
   PoseCellNetwork network_;
   posecell::ScanRefiner refiner_;
@@ -114,6 +121,9 @@ class PoseCellLocalizer final : public Localizer {
   posecell::RefinementResult refinement_;
   PoseCellStageTimings timings_;
   double fit_ = 0.0;
+  std::size_t poor_fit_streak_ = 0;
+  std::size_t map_searches_ = 0;
+  std::size_t map_search_injections_ = 0;
   std::unique_ptr<ViewCellRelocalizer> view_cells_;
 };
 

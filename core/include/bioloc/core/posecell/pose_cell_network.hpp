@@ -74,6 +74,22 @@ class PoseCellNetwork {
   /// for local view cells).
   void inject(const Pose2D& pose, double energy);
 
+  /// @brief A place where a scan fits, and its score (the observation model's sum).
+  struct FittingPlace {
+    Pose2D pose;
+    double score = 0.0;
+  };
+  /// @brief The best places for `scan` over the whole free space (`free_cells`, as for
+  /// startGlobal()), best first, at most max_places, each farther than distance (m) or
+  /// angle (rad) from every better one: the coarse-to-fine search of a global start over
+  /// the cells within its ratio of the best (at most kSearchCells of them), leaving the
+  /// belief as it is. Empty when the scan has no usable beam. The same on any thread count.
+  std::vector<FittingPlace> searchPlaces(const LaserScan& scan,
+                                         const std::vector<std::uint8_t>& free_cells,
+                                         std::size_t max_places, double distance, double angle);
+  /// @brief Cells searchPlaces() ranks at most.
+  static constexpr std::size_t kSearchCells = 4096;
+
   /// @brief Eq. 3: shift by an odometry step given in the robot frame.
   void integratePath(const Pose2D& motion);
   /// @brief Eqs. 4-5 with sharpening: PC *= (p / max p)^gamma (on a pending global start:
@@ -136,7 +152,11 @@ class PoseCellNetwork {
   std::vector<posecell::ScoredCell> kept_;
   std::vector<posecell::CellIndex3> seeds_;
 
+  bool search_has_free_cells_ = false;
+
   posecell::ObservationOutcome observeGlobalStart(const LaserScan& scan);
+  // Builds the search (its pooled grids) on first use and gives it the free cells.
+  void prepareSearch(const std::vector<std::uint8_t>& free_cells);
 };
 
 }  // namespace bioloc

@@ -112,6 +112,22 @@ struct PoseCellParams {
   /// @brief When all activity dies, spread it over the free space again (and count it).
   /// Off: the network stays empty and the estimate keeps its last value.
   bool reinitialize_when_dead = true;
+
+  /// @brief Relocalization from the map (beyond the paper; no view cells needed): after
+  /// relocalize_after consecutive updates whose refined fit (mean refinement-field value
+  /// of the endpoints, 0..1) is below this, the scan is searched over the whole free space
+  /// (the global start's coarse-to-fine search, the belief left as it is) and the best
+  /// places it fits are injected as new hypotheses; the scans then decide between them and
+  /// the held one. 0: off. No bundled case, run with its view cells, triggers a search.
+  double relocalize_below_fit = 0.6;
+  /// @brief Consecutive poorly fitting updates before a search, and between two searches.
+  std::size_t relocalize_after = 5;
+  /// @brief Distinct places injected per search, best first (0: off); places within 0.5 m
+  /// and 0.5 rad of a better one or of a held hypothesis are skipped.
+  std::size_t relocalize_places = 3;
+  /// @brief Activity injected at the best place (the network's total is 1); the others
+  /// get this times (their score / the best's)^observation_gamma.
+  double relocalize_energy = 0.2;
 };
 
 /// @brief Throws ParameterError (a ConfigError) naming the first parameter outside its
