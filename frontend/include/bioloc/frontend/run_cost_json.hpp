@@ -7,7 +7,7 @@
 namespace bioloc {
 
 /// @brief What a run cost and what its relocalization did, as `localize --summary-json`
-/// and `compare`'s results.json write it (docs/EVALUATION.md): scans, updates, wall_s,
+/// and `compare`'s results.json write it: scans, updates, wall_s,
 /// setup_s, update_s, ms_per_update, scans_per_s, reinitializations, view_cells,
 /// landmark_extractions, landmark_recognitions, injections, map_searches and
 /// map_search_injections.
