@@ -128,56 +128,51 @@ std::optional<double> weightNear(const HypothesisList& hypotheses, const Pose2D&
   return std::nullopt;
 }
 
+const Pose2D kStrongPacket{3.0, 3.0, 0.5};
+const Pose2D kWeakPacket{11.0, 11.0, -2.0};  // 8 m and 2.5 rad from the strong one
+
+// The hypotheses after 300 steps without motion or scans from a packet of activity 1 at
+// kStrongPacket and one of `weak` at kWeakPacket.
+HypothesisList twoPacketsLeftAlone(const PoseCellParams& params, double weak) {
+  PoseCellNetwork net(flatGrid(14.0), params);
+  net.inject(kStrongPacket, 1.0);
+  net.inject(kWeakPacket, weak);
+  for (int i = 0; i < 300; ++i) net.step({0.0, 0.0, 0.0}, nullptr);
+  return net.lastPacket().heaviest;
+}
+
 // Two packets, one with twice the other's activity, 8 m apart; no scan favours either.
 // Both must live as long as nothing tells them apart. Not quite in the same proportion:
 // pruning stays relative to the whole network's maximum, so it cuts a little more of the
 // weaker one's tail each step (measured: 0.49 to 0.32 over these 300 steps).
 TEST(CompetingPackets, TwoUnequalPacketsFarApartBothLiveWithoutEvidence) {
-  const Pose2D a{3.0, 3.0, 0.5};
-  const Pose2D b{11.0, 11.0, -2.0};
-  const auto run = [&](int reach) {
-    PoseCellParams params;
-    params.global_inhibition_reach = reach;
-    params.global_inhibition_floor = 0.25;
-    PoseCellNetwork net(flatGrid(14.0), params);
-    net.inject(a, 1.0);
-    net.inject(b, 0.5);
-    for (int i = 0; i < 300; ++i) net.step({0.0, 0.0, 0.0}, nullptr);
-    return net.lastPacket().heaviest;
-  };
-  const HypothesisList kept = run(2);
-  const std::optional<double> wa = weightNear(kept, a);
-  const std::optional<double> wb = weightNear(kept, b);
+  PoseCellParams params;
+  params.global_inhibition_floor = 0.25;
+  const HypothesisList kept = twoPacketsLeftAlone(params, 0.5);
+  const std::optional<double> wa = weightNear(kept, kStrongPacket);
+  const std::optional<double> wb = weightNear(kept, kWeakPacket);
   ASSERT_TRUE(wa.has_value());
   ASSERT_TRUE(wb.has_value());
   EXPECT_GT(*wb / *wa, 0.25);
   EXPECT_LT(*wb / *wa, 0.5);
   EXPECT_GT(*wa + *wb, 0.95);
   // Compared with the whole network's maximum (eq. 7 as printed), the weaker one starves.
-  EXPECT_FALSE(weightNear(run(0), b).has_value());
+  params.global_inhibition_reach = 0;
+  EXPECT_FALSE(weightNear(twoPacketsLeftAlone(params, 0.5), kWeakPacket).has_value());
 }
 
 // A place far weaker than the tracked packet is a leftover, not a rival: it must fade, or
 // on a large map one that later fits a few scans better takes the belief over (a 10^4 m2
 // campus lost a converged pose that way with a purely regional inhibition).
 TEST(CompetingPackets, AFarWeakerDistantPacketFades) {
-  const Pose2D a{3.0, 3.0, 0.5};
-  const Pose2D b{11.0, 11.0, -2.0};
-  const auto run = [&](double floor) {
-    PoseCellParams params;
-    params.global_inhibition_floor = floor;
-    PoseCellNetwork net(flatGrid(14.0), params);
-    net.inject(a, 1.0);
-    net.inject(b, 0.2);
-    for (int i = 0; i < 300; ++i) net.step({0.0, 0.0, 0.0}, nullptr);
-    return net.lastPacket().heaviest;
-  };
-  ASSERT_EQ(PoseCellParams{}.global_inhibition_floor, 0.25);
-  const HypothesisList kept = run(0.25);
-  ASSERT_TRUE(weightNear(kept, a).has_value());
-  EXPECT_FALSE(weightNear(kept, b).has_value());
+  PoseCellParams params;
+  ASSERT_EQ(params.global_inhibition_floor, 0.25);
+  const HypothesisList kept = twoPacketsLeftAlone(params, 0.2);
+  ASSERT_TRUE(weightNear(kept, kStrongPacket).has_value());
+  EXPECT_FALSE(weightNear(kept, kWeakPacket).has_value());
   // Purely regional, it would live on.
-  EXPECT_TRUE(weightNear(run(0.0), b).has_value());
+  params.global_inhibition_floor = 0.0;
+  EXPECT_TRUE(weightNear(twoPacketsLeftAlone(params, 0.2), kWeakPacket).has_value());
 }
 
 // Twin rooms: every scan fits both alike. A view-cell-like injection on one copy must not
