@@ -58,7 +58,10 @@ int largestPad(const GridGeometry& g, int ratio, double least_cells) {
 // scoring reads up to 8 cells past the network's edge, which itself may overhang the grid
 // by one cell.
 int padFor(double reach_m, const GridGeometry& g, int ratio) {
-  return static_cast<int>(std::ceil(reach_m / g.resolution)) + 9 * ratio + 2;
+  const double cells = std::ceil(reach_m / g.resolution) + 9.0 * ratio + 2.0;
+  // An astronomical (or infinite) reach asks for more than any budget allows.
+  constexpr double kBeyondAnyBudget = 1e9;
+  return cells < kBeyondAnyBudget ? static_cast<int>(cells) : static_cast<int>(kBeyondAnyBudget);
 }
 
 // cells *= (sums * inv)^n over a row of 8, n by repeated squaring lane by lane (each

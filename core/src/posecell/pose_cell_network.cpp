@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <tuple>
 #include <utility>
 
 #include "bioloc/core/posecell/activity_init.hpp"
@@ -95,11 +96,12 @@ std::vector<PoseCellNetwork::FittingPlace> PoseCellNetwork::searchPlaces(
       !global_search_.run(observation_, scan, params_.max_beams, ratio, kSearchCells, ranked)) {
     return places;
   }
-  // Best first; ties keep the search's (theta, y, x) order, so the list is deterministic.
-  std::stable_sort(ranked.begin(), ranked.end(),
-                   [](const posecell::ScoredCell& a, const posecell::ScoredCell& b) {
-                     return a.score > b.score;
-                   });
+  // Best first; ties in (theta, y, x) order, a total order, so the list is deterministic.
+  std::sort(ranked.begin(), ranked.end(),
+            [](const posecell::ScoredCell& a, const posecell::ScoredCell& b) {
+              return std::tie(b.score, a.itheta, a.iy, a.ix) <
+                     std::tie(a.score, b.itheta, b.iy, b.ix);
+            });
   for (const posecell::ScoredCell& c : ranked) {
     const Pose2D pose = geometry_.centerPose(c.ix, c.iy, c.itheta);
     const bool known = std::any_of(places.begin(), places.end(), [&](const FittingPlace& p) {
