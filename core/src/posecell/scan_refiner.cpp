@@ -1,6 +1,7 @@
 #include "bioloc/core/posecell/scan_refiner.hpp"
 
 #include <cmath>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -27,6 +28,36 @@ double ScanRefiner::score(const Pose2D& pose) const {
   return total / static_cast<double>(end_x_.size());
 }
 
+namespace {
+
+// The Gauss-Newton system of sum_b (1 - F)^2 at `pose` into h and g, and the mean F over
+// the endpoints: the same reads and sums as ScanRefiner::score(), so the same bits. One
+// pass gives both the step from a pose and that pose's score.
+double linearize(const ScanRefiner& refiner, const std::vector<double>& end_x,
+                 const std::vector<double>& end_y, const Pose2D& pose, Eigen::Matrix3d& h,
+                 Eigen::Vector3d& g) {
+  const double c = std::cos(pose.theta);
+  const double s = std::sin(pose.theta);
+  h.setZero();
+  g.setZero();
+  double total = 0.0;
+  for (std::size_t k = 0; k < end_x.size(); ++k) {
+    const double ex = end_x[k];
+    const double ey = end_y[k];
+    double fx = 0.0;
+    double fy = 0.0;
+    const double f = refiner.sample(pose.x + c * ex - s * ey, pose.y + s * ex + c * ey, fx, fy);
+    total += f;
+    // Residual 1 - F; its Jacobian is -dF/dpose.
+    const Eigen::Vector3d j(-fx, -fy, -(fx * (-s * ex - c * ey) + fy * (c * ex - s * ey)));
+    h += j * j.transpose();
+    g += j * (1.0 - f);
+  }
+  return total / static_cast<double>(end_x.size());
+}
+
+}  // namespace
+
 RefinementResult ScanRefiner::refine(const Pose2D& start, const LaserScan& scan,
                                      std::size_t max_beams, int iterations, double gate_xy,
                                      double gate_theta) {
@@ -34,41 +65,35 @@ RefinementResult ScanRefiner::refine(const Pose2D& start, const LaserScan& scan,
   endpoints_.compute(scan, beams_, end_x_, end_y_);
   RefinementResult result;
   result.pose = start;
-  result.start_score = score(start);
-  result.final_score = result.start_score;
-  if (beams_.size() < 3) return result;
+  if (beams_.size() < 3 || iterations <= 0) {
+    result.start_score = score(start);
+    result.final_score = result.start_score;
+    return result;
+  }
 
+  Eigen::Matrix3d h;
+  Eigen::Vector3d g;
+  result.start_score = linearize(*this, end_x_, end_y_, start, h, g);
+  result.final_score = result.start_score;
   Pose2D pose = start;
   Pose2D best = start;
   double best_score = result.start_score;
   for (int it = 0; it < iterations; ++it) {
-    const double c = std::cos(pose.theta);
-    const double s = std::sin(pose.theta);
-    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d g = Eigen::Vector3d::Zero();
-    for (std::size_t k = 0; k < end_x_.size(); ++k) {
-      const double ex = end_x_[k];
-      const double ey = end_y_[k];
-      double fx = 0.0;
-      double fy = 0.0;
-      const double f = sample(pose.x + c * ex - s * ey, pose.y + s * ex + c * ey, fx, fy);
-      // Residual 1 - F; its Jacobian is -dF/dpose.
-      const Eigen::Vector3d j(-fx, -fy, -(fx * (-s * ex - c * ey) + fy * (c * ex - s * ey)));
-      h += j * j.transpose();
-      g += j * (1.0 - f);
-    }
     // A little Levenberg damping keeps a flat direction (a corridor) from blowing up.
     h.diagonal() += 1e-6 * (h.diagonal().array() + 1e-9).matrix();
     const Eigen::Vector3d delta = -h.ldlt().solve(g);
     if (!delta.allFinite()) break;
     pose = {pose.x + delta.x(), pose.y + delta.y(), normalizeAngle(pose.theta + delta.z())};
     ++result.iterations;
-    const double sc = score(pose);
+    const bool converged = delta.head<2>().norm() < 1e-5 && std::abs(delta.z()) < 1e-5;
+    // The score of the new pose comes with its linearization, unless no step follows.
+    const bool last = converged || it + 1 == iterations;
+    const double sc = last ? score(pose) : linearize(*this, end_x_, end_y_, pose, h, g);
     if (sc > best_score) {
       best_score = sc;
       best = pose;
     }
-    if (delta.head<2>().norm() < 1e-5 && std::abs(delta.z()) < 1e-5) break;
+    if (converged) break;
   }
   const bool within = std::hypot(best.x - start.x, best.y - start.y) <= gate_xy &&
                       std::abs(normalizeAngle(best.theta - start.theta)) <= gate_theta;
