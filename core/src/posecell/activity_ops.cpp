@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <span>
 
 #include "bioloc/core/posecell/detail/parallel_bricks.hpp"
@@ -63,11 +64,18 @@ float brickMaximum(const BrickField& field, std::size_t i) {
   return m;
 }
 
-// The largest brick maximum within `reach` bricks of brick i (x, y bounded, theta wraps;
-// a reach spanning every theta brick visits each once).
-float regionalMaximum(const BrickField& field, std::span<const float> brick_max, std::size_t i,
-                      int reach) {
-  const BrickCoord c = field.brickCoord(field.id(i));
+// Whether brick theta index b lies within `reach` of a, theta wrapping over nbt bricks (a
+// reach spanning every theta brick takes them all).
+bool thetaWithinReach(int a, int b, int reach, int nbt) {
+  if (2 * reach + 1 >= nbt) return true;
+  const int d = ((b - a) % nbt + nbt) % nbt;
+  return d <= reach || d >= nbt - reach;
+}
+
+// The largest brick maximum within `reach` bricks of brick i (x, y bounded, theta wraps),
+// from the brick directory: (2 reach + 1)^3 look-ups.
+float regionalMaximumByLookUp(const BrickField& field, std::span<const float> brick_max,
+                              const BrickCoord& c, int reach) {
   const int nbt = field.bricksTheta();
   const int t_span = std::min(2 * reach + 1, nbt);
   const int x0 = std::max(0, c.bx - reach);
@@ -87,22 +95,52 @@ float regionalMaximum(const BrickField& field, std::span<const float> brick_max,
   return m;
 }
 
+// The same maximum from the held bricks' coordinates, one test per held brick: cheaper
+// than the look-ups while the field holds fewer bricks than a region has (a tracking
+// packet's dozen). The same set of bricks, and a maximum does not depend on the order.
+float regionalMaximumByScan(std::span<const BrickCoord> coords, std::span<const float> brick_max,
+                            const BrickCoord& c, int reach, int nbt) {
+  float m = 0.0f;
+  for (std::size_t j = 0; j < coords.size(); ++j) {
+    const BrickCoord& o = coords[j];
+    if (std::abs(o.bx - c.bx) <= reach && std::abs(o.by - c.by) <= reach &&
+        thetaWithinReach(c.btheta, o.btheta, reach, nbt)) {
+      m = std::max(m, brick_max[j]);
+    }
+  }
+  return m;
+}
+
 }  // namespace
+
+bool regionalMaximaByScan(std::size_t bricks, int reach) {
+  const auto side = static_cast<std::size_t>(2 * reach + 1);
+  return bricks <= side * side * side;
+}
 
 void inhibitRegionally(BrickField& field, float fraction, int reach, float floor,
                        PassWorkspace& workspace) {
   if (!(fraction > 0.0f) || field.empty()) return;
-  workspace.brick_max.resize(field.size());
-  workspace.thresholds.resize(field.size());
-  forBricks(field.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i != end; ++i) workspace.brick_max[i] = brickMaximum(field, i);
+  const std::size_t n = field.size();
+  workspace.brick_max.resize(n);
+  workspace.thresholds.resize(n);
+  workspace.coords.resize(n);
+  forBricks(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i != end; ++i) {
+      workspace.brick_max[i] = brickMaximum(field, i);
+      workspace.coords[i] = field.brickCoord(field.id(i));
+    }
   });
   // A maximum is exact in any order, so the serial scan is thread-count independent.
   const float lowest_reference =
       floor * *std::max_element(workspace.brick_max.begin(), workspace.brick_max.end());
-  forBricks(field.size(), [&](std::size_t begin, std::size_t end) {
+  const bool by_scan = regionalMaximaByScan(n, reach);
+  forBricks(n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i != end; ++i) {
-      const float nearby = regionalMaximum(field, workspace.brick_max, i, reach);
+      const BrickCoord& c = workspace.coords[i];
+      const float nearby = by_scan ? regionalMaximumByScan(workspace.coords, workspace.brick_max, c,
+                                                           reach, field.bricksTheta())
+                                   : regionalMaximumByLookUp(field, workspace.brick_max, c, reach);
       workspace.thresholds[i] = fraction * std::max(nearby, lowest_reference);
     }
   });

@@ -51,6 +51,38 @@ posecell::PoseCellGeometry roomGeometry(double size_m) {
   return posecell::PoseCellGeometry::covering(map, 0.1, 5.0 * 3.14159265358979323846 / 180.0);
 }
 
+// A field of few bricks tests each held brick for its region, a field of many looks the
+// region up in the brick directory; both must find the reference's maxima, across the
+// theta wrap too (72 bins: 9 theta bricks, more than a region spans).
+TEST(RegionalInhibition, BothWaysOfFindingTheNearbyMaximumMatchTheReference) {
+  EXPECT_TRUE(posecell::regionalMaximaByScan(27, 1));
+  EXPECT_FALSE(posecell::regionalMaximaByScan(28, 1));
+  EXPECT_TRUE(posecell::regionalMaximaByScan(125, 2));
+  EXPECT_FALSE(posecell::regionalMaximaByScan(126, 2));
+  struct Case {
+    double room_m;  // 0: the small network (3 x 3 x 3 bricks)
+    int reach;
+    bool by_scan;
+  };
+  // Every brick holds activity: 27, 2 x 2 x 9 = 36 and 4 x 4 x 9 = 144 bricks.
+  const Case cases[] = {{0.0, 1, true}, {0.0, 2, true},  {1.6, 1, false},
+                        {1.6, 2, true}, {3.0, 1, false}, {3.0, 2, false}};
+  std::mt19937 rng(59);
+  for (const Case& c : cases) {
+    const posecell::PoseCellGeometry g =
+        c.room_m > 0.0 ? roomGeometry(c.room_m) : ref::smallGeometry();
+    ref::DenseVolume dense = ref::randomActivity(g, rng);
+    posecell::BrickField field;
+    ref::toField(dense, field);
+    EXPECT_EQ(posecell::regionalMaximaByScan(field.size(), c.reach), c.by_scan)
+        << field.size() << " bricks";
+    posecell::PassWorkspace ws;
+    posecell::inhibitRegionally(field, 0.3f, c.reach, 0.1f, ws);
+    ref::inhibitRegionally(dense, 0.3, c.reach, 0.1);
+    ref::expectMatches(field, dense, 1e-6);
+  }
+}
+
 TEST(RegionalInhibition, TrimsADistantWeakPacketByItsOwnPeak) {
   const posecell::PoseCellGeometry g = roomGeometry(12.0);
   posecell::BrickField field(g);

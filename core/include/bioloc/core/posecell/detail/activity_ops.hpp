@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+
 #include "bioloc/core/posecell/detail/axis_pass.hpp"
 #include "bioloc/core/posecell/detail/brick_field.hpp"
 
@@ -19,6 +21,12 @@ void inhibitGlobally(BrickField& field, float threshold, PassWorkspace& workspac
 /// in eq. 7. Bricks left all zero are dropped.
 void inhibitRegionally(BrickField& field, float fraction, int reach, float floor,
                        PassWorkspace& workspace);
+
+/// @brief Whether inhibitRegionally() finds each brick's nearby maximum by testing every
+/// held brick (true) rather than by looking up the (2 reach + 1)^3 bricks of its region in
+/// the brick directory: while the field holds no more bricks than a region has. Both give
+/// the same maximum; the choice depends on the work's size only.
+[[nodiscard]] bool regionalMaximaByScan(std::size_t bricks, int reach);
 
 /// @brief Scales the activity to sum 1 (sum taken in a fixed order). Returns the sum
 /// before scaling; a field summing to 0 (or not finite) is cleared.

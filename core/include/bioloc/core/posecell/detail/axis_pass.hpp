@@ -62,6 +62,7 @@ class PassWorkspace {
   std::vector<std::uint8_t> keep;   ///< per output brick: holds a nonzero cell
   std::vector<float> brick_max;     ///< per brick: its largest cell (regional inhibition)
   std::vector<float> thresholds;    ///< per brick: the threshold of regional inhibition
+  std::vector<BrickCoord> coords;   ///< per brick: its lattice coordinates
   tbb::enumerable_thread_specific<Scratch> scratch;
 };
 
