@@ -1,6 +1,7 @@
 #include "bioloc/core/posecell/observation_model.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <utility>
@@ -36,11 +37,10 @@ constexpr int kMinPad = 64;
 // Padded rows per task when copying the grid.
 constexpr std::size_t kPadRowGrain = 16;
 
-// floor(a / b) and a - b * floor(a / b) for b > 0, whatever the sign of a.
+// floor(a / b) for b > 0, whatever the sign of a.
 std::int64_t floorDiv(std::int64_t a, std::int64_t b) {
   return a >= 0 ? a / b : -((-a + b - 1) / b);
 }
-std::int64_t floorMod(std::int64_t a, std::int64_t b) { return a - b * floorDiv(a, b); }
 
 // The largest pad p with (width + 2p + ratio) (height + 2p) <= the budget, which is
 // factor times the grid's cells but at least least_cells.
@@ -89,11 +89,15 @@ __attribute__((target_clones("avx2", "default"))) bool sharpenRow(float* cells, 
 }  // namespace
 
 void selectBeams(const LaserScan& scan, std::size_t max_beams, std::vector<std::size_t>& out) {
-  out.clear();
-  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    if (scan.isValid(i)) out.push_back(i);
+  // Every index is written and kept when its beam is valid: no branch to mispredict.
+  const std::size_t count = scan.ranges.size();
+  out.resize(count);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    out[n] = i;
+    n += scan.isValid(i) ? 1 : 0;
   }
-  const std::size_t n = out.size();
+  out.resize(n);
   if (max_beams == 0 || n <= max_beams) return;
   // In place: index k*n/m + n/(2m) >= k, so reading ahead of the write position is safe.
   for (std::size_t k = 0; k < max_beams; ++k) {
@@ -110,6 +114,9 @@ ObservationModel::ObservationModel(SharedLikelihoodGrid grid, const PoseCellGeom
   const bool aligned = std::abs(cells.origin_x - g.origin_x) < 1e-9 * g.resolution &&
                        std::abs(cells.origin_y - g.origin_y) < 1e-9 * g.resolution;
   ratio_ = whole && aligned ? static_cast<int>(std::lround(r)) : 0;
+  ratio_shift_ = ratio_ > 0 && std::has_single_bit(static_cast<unsigned>(ratio_))
+                     ? std::countr_zero(static_cast<unsigned>(ratio_))
+                     : -1;
   if (ratio_ > 0) {
     max_pad_ = largestPad(g, ratio_, kMinPaddedBudget);
     copyPadded(std::min(
@@ -199,7 +206,9 @@ void ObservationModel::markLayers(const BrickField& field) {
   }
 }
 
-void ObservationModel::buildOffsets() {
+// Cloned for AVX2 where the CPU has it (std::floor in one instruction); no FMA, so both
+// clones round alike.
+__attribute__((target_clones("avx2", "default"))) void ObservationModel::buildOffsets() {
   const std::size_t nb = beams_.size();
   const auto nt = static_cast<std::size_t>(cells_.ntheta);
   const double res = grid_->geometry().resolution;
@@ -228,10 +237,13 @@ void ObservationModel::buildOffsets() {
         const auto ox = static_cast<std::int32_t>(std::floor(half + dx));
         const auto oy = static_cast<std::int32_t>(std::floor(half + dy));
         const std::int64_t x = pad_ + ox;
+        // floor(x / ratio) and its remainder; a shift and a mask for a power of two (an
+        // arithmetic shift floors negative x too), which saves a division per read.
+        const std::int64_t column = ratio_shift_ >= 0 ? x >> ratio_shift_ : floorDiv(x, ratio_);
+        const std::int64_t residue = x - column * ratio_;
         // Used only by bricks whose reads all stay inside the pad, where it fits in 32 bits.
         offsets_[t * nb + k] = static_cast<std::int32_t>(
-            floorMod(x, ratio_) * residue_plane_ + static_cast<std::int64_t>(oy) * padded_width_ +
-            floorDiv(x, ratio_));
+            residue * residue_plane_ + static_cast<std::int64_t>(oy) * padded_width_ + column);
         offset_x_[t * nb + k] = ox;
         offset_y_[t * nb + k] = oy;
         reach_.lo_x = std::min(reach_.lo_x, ox);

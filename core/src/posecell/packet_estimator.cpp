@@ -82,11 +82,22 @@ void PacketEstimator::markMembers(const BrickField& field, float threshold) {
   members_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const float* cells = field.data(i);
-    for (int k = 0; k < kBrickCells; ++k) {
-      const auto index = static_cast<std::int32_t>(i * kBrickCells + static_cast<std::size_t>(k));
-      const bool in = cells[k] > 0.0f && cells[k] >= threshold;
-      parent_[static_cast<std::size_t>(index)] = in ? index : -1;
-      if (in) members_.push_back(index);
+    std::int32_t* parents = parent_.data() + i * kBrickCells;
+    std::fill_n(parents, kBrickCells, -1);
+    // Cells outside the box are 0, never members; its rows in ascending order keep the
+    // members in ascending index order.
+    const BrickBox& box = field.box(i);
+    for (int lt = box.lo[2]; lt <= box.hi[2]; ++lt) {
+      for (int ly = box.lo[1]; ly <= box.hi[1]; ++ly) {
+        const int row = brickLocal(0, ly, lt);
+        for (int k = row; k < row + kE; ++k) {
+          if (!(cells[k] > 0.0f && cells[k] >= threshold)) continue;
+          const auto index =
+              static_cast<std::int32_t>(i * kBrickCells + static_cast<std::size_t>(k));
+          parents[k] = index;
+          members_.push_back(index);
+        }
+      }
     }
   }
 }

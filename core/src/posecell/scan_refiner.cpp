@@ -10,32 +10,34 @@
 
 namespace bioloc::posecell {
 
-double ScanRefiner::sample(double x, double y, double& gx, double& gy) const {
-  return interpolateField(*field_, x, y, gx, gy);
-}
+namespace {
 
-double ScanRefiner::score(const Pose2D& pose) const {
-  if (end_x_.empty()) return 0.0;
+// The field reads of the refinement are cloned for AVX2 where the CPU has it: there
+// std::floor is one instruction instead of a dozen. No FMA, so both clones round alike.
+
+// Mean bilinear F over the endpoints at `pose` (the score).
+__attribute__((target_clones("avx2", "default"))) double meanField(const LikelihoodGrid& field,
+                                                                   const std::vector<double>& end_x,
+                                                                   const std::vector<double>& end_y,
+                                                                   const Pose2D& pose) {
   const double c = std::cos(pose.theta);
   const double s = std::sin(pose.theta);
   double total = 0.0;
   double gx = 0.0;
   double gy = 0.0;
-  for (std::size_t k = 0; k < end_x_.size(); ++k) {
-    total += sample(pose.x + c * end_x_[k] - s * end_y_[k], pose.y + s * end_x_[k] + c * end_y_[k],
-                    gx, gy);
+  for (std::size_t k = 0; k < end_x.size(); ++k) {
+    total += interpolateField(field, pose.x + c * end_x[k] - s * end_y[k],
+                              pose.y + s * end_x[k] + c * end_y[k], gx, gy);
   }
-  return total / static_cast<double>(end_x_.size());
+  return total / static_cast<double>(end_x.size());
 }
 
-namespace {
-
 // The Gauss-Newton system of sum_b (1 - F)^2 at `pose` into h and g, and the mean F over
-// the endpoints: the same reads and sums as ScanRefiner::score(), so the same bits. One
-// pass gives both the step from a pose and that pose's score.
-double linearize(const ScanRefiner& refiner, const std::vector<double>& end_x,
-                 const std::vector<double>& end_y, const Pose2D& pose, Eigen::Matrix3d& h,
-                 Eigen::Vector3d& g) {
+// the endpoints: the same reads and sums as meanField(), so the same bits. One pass gives
+// both the step from a pose and that pose's score.
+__attribute__((target_clones("avx2", "default"))) double linearize(
+    const LikelihoodGrid& field, const std::vector<double>& end_x, const std::vector<double>& end_y,
+    const Pose2D& pose, Eigen::Matrix3d& h, Eigen::Vector3d& g) {
   const double c = std::cos(pose.theta);
   const double s = std::sin(pose.theta);
   h.setZero();
@@ -46,7 +48,8 @@ double linearize(const ScanRefiner& refiner, const std::vector<double>& end_x,
     const double ey = end_y[k];
     double fx = 0.0;
     double fy = 0.0;
-    const double f = refiner.sample(pose.x + c * ex - s * ey, pose.y + s * ex + c * ey, fx, fy);
+    const double f =
+        interpolateField(field, pose.x + c * ex - s * ey, pose.y + s * ex + c * ey, fx, fy);
     total += f;
     // Residual 1 - F; its Jacobian is -dF/dpose.
     const Eigen::Vector3d j(-fx, -fy, -(fx * (-s * ex - c * ey) + fy * (c * ex - s * ey)));
@@ -57,6 +60,15 @@ double linearize(const ScanRefiner& refiner, const std::vector<double>& end_x,
 }
 
 }  // namespace
+
+double ScanRefiner::sample(double x, double y, double& gx, double& gy) const {
+  return interpolateField(*field_, x, y, gx, gy);
+}
+
+double ScanRefiner::score(const Pose2D& pose) const {
+  if (end_x_.empty()) return 0.0;
+  return meanField(*field_, end_x_, end_y_, pose);
+}
 
 RefinementResult ScanRefiner::refine(const Pose2D& start, const LaserScan& scan,
                                      std::size_t max_beams, int iterations, double gate_xy,
@@ -73,7 +85,7 @@ RefinementResult ScanRefiner::refine(const Pose2D& start, const LaserScan& scan,
 
   Eigen::Matrix3d h;
   Eigen::Vector3d g;
-  result.start_score = linearize(*this, end_x_, end_y_, start, h, g);
+  result.start_score = linearize(*field_, end_x_, end_y_, start, h, g);
   result.final_score = result.start_score;
   Pose2D pose = start;
   Pose2D best = start;
@@ -88,7 +100,7 @@ RefinementResult ScanRefiner::refine(const Pose2D& start, const LaserScan& scan,
     const bool converged = delta.head<2>().norm() < 1e-5 && std::abs(delta.z()) < 1e-5;
     // The score of the new pose comes with its linearization, unless no step follows.
     const bool last = converged || it + 1 == iterations;
-    const double sc = last ? score(pose) : linearize(*this, end_x_, end_y_, pose, h, g);
+    const double sc = last ? score(pose) : linearize(*field_, end_x_, end_y_, pose, h, g);
     if (sc > best_score) {
       best_score = sc;
       best = pose;

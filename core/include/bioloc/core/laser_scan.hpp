@@ -25,7 +25,10 @@ struct LaserScan {
   /// @brief Whether beam i holds a usable reading.
   [[nodiscard]] bool isValid(std::size_t i) const {
     const float r = ranges[i];
-    return std::isfinite(r) && r >= range_min && r < range_max;
+    // Without short-circuits: loops over a scan's beams (valid and invalid at random) stay
+    // free of mispredicted branches.
+    return (static_cast<int>(std::isfinite(r)) & static_cast<int>(r >= range_min) &
+            static_cast<int>(r < range_max)) != 0;
   }
 
   /// @brief The bearing of beam i in the sensor frame.

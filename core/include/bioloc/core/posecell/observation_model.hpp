@@ -98,7 +98,8 @@ class ObservationModel {
 
   SharedLikelihoodGrid grid_ = shareGrid({});
   PoseCellGeometry cells_;
-  int ratio_ = 0;  // k_xy / resolution when whole (and origins agree), else 0
+  int ratio_ = 0;         // k_xy / resolution when whole (and origins agree), else 0
+  int ratio_shift_ = -1;  // log2(ratio_) when ratio_ is a power of two, else -1
   // Integer path: the grid padded with its outside value, columns split by residue
   // modulo ratio_ (ratio_ planes of padded_width_ columns), so that the 8 cells of a row
   // read 8 consecutive floats per beam.

@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "bioloc/core/detail/default_init_allocator.hpp"
 #include "bioloc/core/posecell/pose_cell_geometry.hpp"
 
 namespace bioloc::posecell {
@@ -165,11 +166,14 @@ class BrickField {
   int nbx_ = 0;
   int nby_ = 0;
   int nbt_ = 0;
-  std::vector<std::int32_t> directory_;   // brick id -> list index, -1 when not held
-  std::vector<std::uint32_t> ids_;        // ascending
-  std::vector<std::uint32_t> slots_;      // list index -> brick slot in pool_
-  std::vector<BrickBox> boxes_;           // list index -> box of its nonzero cells
-  std::vector<float> pool_;               // slots * kBrickCells
+  std::vector<std::int32_t> directory_;  // brick id -> list index, -1 when not held
+  std::vector<std::uint32_t> ids_;       // ascending
+  std::vector<std::uint32_t> slots_;     // list index -> brick slot in pool_
+  std::vector<BrickBox> boxes_;          // list index -> box of its nonzero cells
+  // slots * kBrickCells. Growing it leaves the new cells unwritten: assignSorted()'s
+  // callers write every cell anyway, and a pass that doubles a packet's bricks would
+  // otherwise zero them all first.
+  std::vector<float, detail::DefaultInitAllocator<float>> pool_;
   std::uint32_t slot_count_ = 0;          // slots in use (some may be orphaned by compact)
   mutable std::vector<double> partials_;  // per-brick partial sums of sum()
 };
