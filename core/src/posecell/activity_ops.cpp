@@ -64,11 +64,11 @@ float brickMaximum(const BrickField& field, std::size_t i) {
   return m;
 }
 
-// Whether brick theta index b lies within `reach` of a, theta wrapping over nbt bricks (a
-// reach spanning every theta brick takes them all).
+// Whether brick theta index b lies within `reach` of a (both in [0, nbt)), theta wrapping
+// over nbt bricks (a reach spanning every theta brick takes them all).
 bool thetaWithinReach(int a, int b, int reach, int nbt) {
   if (2 * reach + 1 >= nbt) return true;
-  const int d = ((b - a) % nbt + nbt) % nbt;
+  const int d = b >= a ? b - a : b - a + nbt;  // (b - a) mod nbt, without a division
   return d <= reach || d >= nbt - reach;
 }
 

@@ -12,32 +12,23 @@ namespace bioloc::posecell {
 
 namespace {
 
-// The field reads of the refinement are cloned for AVX2 where the CPU has it: there
-// std::floor is one instruction instead of a dozen. No FMA, so both clones round alike.
-
-// Mean bilinear F over the endpoints at `pose` (the score).
-__attribute__((target_clones("avx2", "default"))) double meanField(const LikelihoodGrid& field,
-                                                                   const std::vector<double>& end_x,
-                                                                   const std::vector<double>& end_y,
-                                                                   const Pose2D& pose) {
-  const double c = std::cos(pose.theta);
-  const double s = std::sin(pose.theta);
+// Mean F over the endpoints at `pose` (the score), summed in endpoint order.
+double meanField(const LikelihoodGrid& field, FieldSampler& sampler,
+                 const std::vector<double>& end_x, const std::vector<double>& end_y,
+                 const Pose2D& pose) {
+  sampler.sample(field, pose, end_x, end_y);
   double total = 0.0;
-  double gx = 0.0;
-  double gy = 0.0;
-  for (std::size_t k = 0; k < end_x.size(); ++k) {
-    total += interpolateField(field, pose.x + c * end_x[k] - s * end_y[k],
-                              pose.y + s * end_x[k] + c * end_y[k], gx, gy);
-  }
+  for (std::size_t k = 0; k < end_x.size(); ++k) total += sampler.value(k);
   return total / static_cast<double>(end_x.size());
 }
 
 // The Gauss-Newton system of sum_b (1 - F)^2 at `pose` into h and g, and the mean F over
 // the endpoints: the same reads and sums as meanField(), so the same bits. One pass gives
 // both the step from a pose and that pose's score.
-__attribute__((target_clones("avx2", "default"))) double linearize(
-    const LikelihoodGrid& field, const std::vector<double>& end_x, const std::vector<double>& end_y,
-    const Pose2D& pose, Eigen::Matrix3d& h, Eigen::Vector3d& g) {
+double linearize(const LikelihoodGrid& field, FieldSampler& sampler,
+                 const std::vector<double>& end_x, const std::vector<double>& end_y,
+                 const Pose2D& pose, Eigen::Matrix3d& h, Eigen::Vector3d& g) {
+  sampler.sample(field, pose, end_x, end_y);
   const double c = std::cos(pose.theta);
   const double s = std::sin(pose.theta);
   h.setZero();
@@ -46,10 +37,9 @@ __attribute__((target_clones("avx2", "default"))) double linearize(
   for (std::size_t k = 0; k < end_x.size(); ++k) {
     const double ex = end_x[k];
     const double ey = end_y[k];
-    double fx = 0.0;
-    double fy = 0.0;
-    const double f =
-        interpolateField(field, pose.x + c * ex - s * ey, pose.y + s * ex + c * ey, fx, fy);
+    const double f = sampler.value(k);
+    const double fx = sampler.gradX(k);
+    const double fy = sampler.gradY(k);
     total += f;
     // Residual 1 - F; its Jacobian is -dF/dpose.
     const Eigen::Vector3d j(-fx, -fy, -(fx * (-s * ex - c * ey) + fy * (c * ex - s * ey)));
@@ -67,7 +57,7 @@ double ScanRefiner::sample(double x, double y, double& gx, double& gy) const {
 
 double ScanRefiner::score(const Pose2D& pose) const {
   if (end_x_.empty()) return 0.0;
-  return meanField(*field_, end_x_, end_y_, pose);
+  return meanField(*field_, sampler_, end_x_, end_y_, pose);
 }
 
 RefinementResult ScanRefiner::refine(const Pose2D& start, const LaserScan& scan,
@@ -85,7 +75,7 @@ RefinementResult ScanRefiner::refine(const Pose2D& start, const LaserScan& scan,
 
   Eigen::Matrix3d h;
   Eigen::Vector3d g;
-  result.start_score = linearize(*field_, end_x_, end_y_, start, h, g);
+  result.start_score = linearize(*field_, sampler_, end_x_, end_y_, start, h, g);
   result.final_score = result.start_score;
   Pose2D pose = start;
   Pose2D best = start;
@@ -100,7 +90,7 @@ RefinementResult ScanRefiner::refine(const Pose2D& start, const LaserScan& scan,
     const bool converged = delta.head<2>().norm() < 1e-5 && std::abs(delta.z()) < 1e-5;
     // The score of the new pose comes with its linearization, unless no step follows.
     const bool last = converged || it + 1 == iterations;
-    const double sc = last ? score(pose) : linearize(*field_, end_x_, end_y_, pose, h, g);
+    const double sc = last ? score(pose) : linearize(*field_, sampler_, end_x_, end_y_, pose, h, g);
     if (sc > best_score) {
       best_score = sc;
       best = pose;

@@ -2,8 +2,12 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
 
 #include "bioloc/core/likelihood_grid.hpp"
+#include "bioloc/core/pose2d.hpp"
 
 namespace bioloc {
 
@@ -52,5 +56,34 @@ namespace bioloc {
   gy = ((1.0 - a) * (v01 - v00) + a * (v11 - v10)) / g.resolution;
   return (1.0 - b) * ((1.0 - a) * v00 + a * v10) + b * ((1.0 - a) * v01 + a * v11);
 }
+
+/// @brief interpolateField() at every endpoint of a scan seen from one pose, in stages over
+/// all endpoints (world points, grid coordinates, reads, blends) that the compiler
+/// vectorizes, where a loop calling interpolateField() waits on each point's divisions.
+///
+/// Endpoint k, (end_x[k], end_y[k]) in the robot frame (m), lands at world point
+/// (pose.x + c end_x[k] - s end_y[k], pose.y + s end_x[k] + c end_y[k]), c and s the cosine
+/// and sine of pose.theta; value(k), gradX(k) and gradY(k) are then the same bits as
+/// interpolateField() there. The buffers are reused: no allocation once they have grown.
+class FieldSampler {
+ public:
+  /// @brief Samples `field` at the endpoints seen from `pose` (end_x and end_y of one
+  /// length).
+  void sample(const LikelihoodGrid& field, const Pose2D& pose, std::span<const double> end_x,
+              std::span<const double> end_y);
+  /// @brief F at endpoint k of the last sample().
+  [[nodiscard]] double value(std::size_t k) const { return value_[k]; }
+  /// @brief dF/dx at endpoint k (per metre).
+  [[nodiscard]] double gradX(std::size_t k) const { return grad_x_[k]; }
+  /// @brief dF/dy at endpoint k (per metre).
+  [[nodiscard]] double gradY(std::size_t k) const { return grad_y_[k]; }
+
+ private:
+  std::vector<double> u_, v_;                  // grid coordinates (cell centres on integers)
+  std::vector<double> a_, b_;                  // fractional parts (0 off the grid's reach)
+  std::vector<double> c00_, c10_, c01_, c11_;  // the four cells read
+  std::vector<std::uint8_t> far_;              // absurdly far off the map: outside, flat
+  std::vector<double> value_, grad_x_, grad_y_;
+};
 
 }  // namespace bioloc

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "bioloc/core/field_interpolation.hpp"
 #include "bioloc/core/laser_scan.hpp"
 #include "bioloc/core/likelihood_grid.hpp"
 #include "bioloc/core/pose2d.hpp"
@@ -52,6 +53,7 @@ class ScanRefiner {
   BeamEndpoints endpoints_;
   std::vector<double> end_x_;  // robot frame, metres
   std::vector<double> end_y_;
+  mutable FieldSampler sampler_;  // scratch of score() and refine()
 };
 
 }  // namespace bioloc::posecell
