@@ -154,9 +154,12 @@ void collectRuns(const BrickField& in, Axis axis, const BrickCoord& oc, int star
   }
 }
 
-void copyOrZero(float* dst, const float* src, int count) {
-  if (src != nullptr && count <= kE) {
-    // Runs of one brick row: a call to memcpy costs more than the copy.
+[[gnu::always_inline]] inline void copyOrZero(float* dst, const float* src, int count) {
+  if (src != nullptr && count == kE) {
+    // A whole brick row (most runs along x): two vector moves.
+    for (int k = 0; k < kE; ++k) dst[k] = src[k];
+  } else if (src != nullptr && count < kE) {
+    // Runs of part of a brick row: a call to memcpy costs more than the copy.
     for (int k = 0; k < count; ++k) dst[k] = src[k];
   } else if (src != nullptr) {
     std::memcpy(dst, src, static_cast<std::size_t>(count) * sizeof(float));
@@ -325,7 +328,12 @@ __attribute__((target_clones("avx2", "default"))) BrickBox convolveBrick(
       }
       // Cells past the network's x edge stay 0 (activity moved off the map is lost).
       const int x_end = axis == Axis::kX ? std::min(kE, limit) : kE;
-      for (int lx = 0; lx < x_end; ++lx) dst[lx] = acc[lx];
+      if (x_end == kE) {
+        // A fixed count: vector moves, not a call to memcpy.
+        for (int lx = 0; lx < kE; ++lx) dst[lx] = acc[lx];
+      } else {
+        for (int lx = 0; lx < x_end; ++lx) dst[lx] = acc[lx];
+      }
       box.addRow(dst, ly, lt);
     }
   }
