@@ -212,48 +212,54 @@ __attribute__((target_clones("avx2", "default"))) void ObservationModel::buildOf
   const std::size_t nb = beams_.size();
   const auto nt = static_cast<std::size_t>(cells_.ntheta);
   const double res = grid_->geometry().resolution;
+  grid_dx_.resize(nt * nb);
+  grid_dy_.resize(nt * nb);
   if (ratio_ > 0) {
     offsets_.resize(nt * nb);
     offset_x_.resize(nt * nb);
     offset_y_.resize(nt * nb);
     reach_ = OffsetReach{};
-  } else {
-    grid_dx_.resize(nt * nb);
-    grid_dy_.resize(nt * nb);
   }
   const double half = 0.5 * ratio_;
+  const double* ex = end_x_.data();
+  const double* ey = end_y_.data();
   for (std::size_t t = 0; t < nt; ++t) {
     if (layer_needed_[t] == 0) continue;
     const double c = layer_cos_[t];
     const double s = layer_sin_[t];
+    // The rotated endpoints in grid cells first: a loop of divisions alone runs 4 beams
+    // per instruction. On the general path they are the table.
+    double* gdx = grid_dx_.data() + t * nb;
+    double* gdy = grid_dy_.data() + t * nb;
     for (std::size_t k = 0; k < nb; ++k) {
-      const double dx = (c * end_x_[k] - s * end_y_[k]) / res;
-      const double dy = (s * end_x_[k] + c * end_y_[k]) / res;
-      if (ratio_ > 0) {
-        // A cell centre sits at grid coordinate ix * ratio + ratio / 2, so
-        // floor(centre + d) = ix * ratio + floor(ratio / 2 + d) exactly. Padded column
-        // ix * ratio + pad + ox lies in residue plane (pad + ox) % ratio, at column
-        // ix + (pad + ox) / ratio (pad + ox >= 0: the pad exceeds the reach).
-        const auto ox = static_cast<std::int32_t>(std::floor(half + dx));
-        const auto oy = static_cast<std::int32_t>(std::floor(half + dy));
-        const std::int64_t x = pad_ + ox;
-        // floor(x / ratio) and its remainder; a shift and a mask for a power of two (an
-        // arithmetic shift floors negative x too), which saves a division per read.
-        const std::int64_t column = ratio_shift_ >= 0 ? x >> ratio_shift_ : floorDiv(x, ratio_);
-        const std::int64_t residue = x - column * ratio_;
-        // Used only by bricks whose reads all stay inside the pad, where it fits in 32 bits.
-        offsets_[t * nb + k] = static_cast<std::int32_t>(
-            residue * residue_plane_ + static_cast<std::int64_t>(oy) * padded_width_ + column);
-        offset_x_[t * nb + k] = ox;
-        offset_y_[t * nb + k] = oy;
-        reach_.lo_x = std::min(reach_.lo_x, ox);
-        reach_.hi_x = std::max(reach_.hi_x, ox);
-        reach_.lo_y = std::min(reach_.lo_y, oy);
-        reach_.hi_y = std::max(reach_.hi_y, oy);
-      } else {
-        grid_dx_[t * nb + k] = dx;
-        grid_dy_[t * nb + k] = dy;
-      }
+      gdx[k] = (c * ex[k] - s * ey[k]) / res;
+      gdy[k] = (s * ex[k] + c * ey[k]) / res;
+    }
+    if (ratio_ == 0) continue;
+    std::int32_t* offsets = offsets_.data() + t * nb;
+    std::int32_t* offset_x = offset_x_.data() + t * nb;
+    std::int32_t* offset_y = offset_y_.data() + t * nb;
+    for (std::size_t k = 0; k < nb; ++k) {
+      // A cell centre sits at grid coordinate ix * ratio + ratio / 2, so
+      // floor(centre + d) = ix * ratio + floor(ratio / 2 + d) exactly. Padded column
+      // ix * ratio + pad + ox lies in residue plane (pad + ox) % ratio, at column
+      // ix + (pad + ox) / ratio (pad + ox >= 0: the pad exceeds the reach).
+      const auto ox = static_cast<std::int32_t>(std::floor(half + gdx[k]));
+      const auto oy = static_cast<std::int32_t>(std::floor(half + gdy[k]));
+      const std::int64_t x = pad_ + ox;
+      // floor(x / ratio) and its remainder; a shift for a power of two (an arithmetic
+      // shift floors negative x too), which saves a division per read.
+      const std::int64_t column = ratio_shift_ >= 0 ? x >> ratio_shift_ : floorDiv(x, ratio_);
+      const std::int64_t residue = x - column * ratio_;
+      // Used only by bricks whose reads all stay inside the pad, where it fits in 32 bits.
+      offsets[k] = static_cast<std::int32_t>(
+          residue * residue_plane_ + static_cast<std::int64_t>(oy) * padded_width_ + column);
+      offset_x[k] = ox;
+      offset_y[k] = oy;
+      reach_.lo_x = std::min(reach_.lo_x, ox);
+      reach_.hi_x = std::max(reach_.hi_x, ox);
+      reach_.lo_y = std::min(reach_.lo_y, oy);
+      reach_.hi_y = std::max(reach_.hi_y, oy);
     }
   }
 }

@@ -127,7 +127,7 @@ class ObservationModel {
     std::int32_t hi_y = std::numeric_limits<std::int32_t>::min();
   };
   OffsetReach reach_;
-  std::vector<double> grid_dx_;  // general path: layer x beam, grid cells
+  std::vector<double> grid_dx_;  // layer x beam, grid cells (the general path reads them)
   std::vector<double> grid_dy_;
   std::vector<double> layer_cos_;
   std::vector<double> layer_sin_;
