@@ -57,6 +57,9 @@ int largestPad(const GridGeometry& g, int ratio, double least_cells) {
 // The pad that lets every read of a reach of reach_m metres stay inside the copy: whole-row
 // scoring reads up to 8 cells past the network's edge, which itself may overhang the grid
 // by one cell.
+// Offsets (grid cells) beyond any pad: what an astronomical endpoint is clamped to.
+constexpr double kFarOffsetCells = 1e8;
+
 int padFor(double reach_m, const GridGeometry& g, int ratio) {
   const double cells = std::ceil(reach_m / g.resolution) + 9.0 * ratio + 2.0;
   // An astronomical (or infinite) reach asks for more than any budget allows.
@@ -247,8 +250,12 @@ __attribute__((target_clones("avx2", "default"))) void ObservationModel::buildOf
       // floor(centre + d) = ix * ratio + floor(ratio / 2 + d) exactly. Padded column
       // ix * ratio + pad + ox lies in residue plane (pad + ox) % ratio, at column
       // ix + (pad + ox) / ratio (pad + ox >= 0: the pad exceeds the reach).
-      const auto ox = static_cast<std::int32_t>(std::floor(half + gdx[k]));
-      const auto oy = static_cast<std::int32_t>(std::floor(half + gdy[k]));
+      // An astronomical endpoint is clamped far outside any pad (its bricks take the
+      // bounds-checked path) instead of overflowing the cast.
+      const auto ox = static_cast<std::int32_t>(
+          std::clamp(std::floor(half + gdx[k]), -kFarOffsetCells, kFarOffsetCells));
+      const auto oy = static_cast<std::int32_t>(
+          std::clamp(std::floor(half + gdy[k]), -kFarOffsetCells, kFarOffsetCells));
       const std::int64_t x = pad_ + ox;
       // floor(x / ratio) and its remainder; a shift for a power of two (an arithmetic
       // shift floors negative x too), which saves a division per read.
