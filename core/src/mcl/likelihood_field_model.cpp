@@ -39,6 +39,8 @@ std::size_t LikelihoodFieldModel::setScan(const LaserScan& scan) {
   endpoint_x_.reserve(wanted);
   endpoint_y_.reserve(wanted);
   const double cells_per_metre = 1.0 / field_->geometry().resolution;
+  sensor_x_ = scan.sensor_offset.x * cells_per_metre;
+  sensor_y_ = scan.sensor_offset.y * cells_per_metre;
   // Beam j of the selection is valid beam ⌊j·valid/wanted⌋: evenly spaced over the
   // usable beams, so dropouts do not thin the scan as AMCL's fixed stride does.
   std::size_t valid_seen = 0;
@@ -120,6 +122,39 @@ double LikelihoodFieldModel::logLikelihood(const Pose2D& pose) const {
 void LikelihoodFieldModel::beamLikelihoods(const Pose2D& pose, std::vector<double>& out) const {
   out.clear();
   forEachBeam(pose, [&](double pz) { out.push_back(pz); });
+}
+
+std::size_t LikelihoodFieldModel::beamsThroughWalls(const Pose2D& pose, double margin) const {
+  const GridGeometry& g = field_->geometry();
+  const double gx = (pose.x - g.origin_x) / g.resolution;
+  const double gy = (pose.y - g.origin_y) / g.resolution;
+  const double c = std::cos(pose.theta);
+  const double s = std::sin(pose.theta);
+  const double margin_cells = margin / g.resolution;
+  const float* cells = field_->values.cells.data();
+  const auto occupied = [&](double x, double y) {
+    const bool inside = x >= 0.0 && y >= 0.0 && x < g.width && y < g.height;
+    return inside && cells[static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width) +
+                           static_cast<std::size_t>(x)] >= 1.0f;
+  };
+  const double ox = gx + c * sensor_x_ - s * sensor_y_;
+  const double oy = gy + s * sensor_x_ + c * sensor_y_;
+  std::size_t through = 0;
+  for (std::size_t j = 0; j < endpoint_x_.size(); ++j) {
+    const double dx = gx + c * endpoint_x_[j] - s * endpoint_y_[j] - ox;
+    const double dy = gy + s * endpoint_x_[j] + c * endpoint_y_[j] - oy;
+    const double length = std::hypot(dx, dy);
+    // Half-cell steps, so a ray cannot step over a wall one cell thick.
+    const double reach = length - margin_cells;
+    const double step = 0.5;
+    for (double t = step; t < reach; t += step) {
+      if (occupied(ox + dx * t / length, oy + dy * t / length)) {
+        ++through;
+        break;
+      }
+    }
+  }
+  return through;
 }
 
 }  // namespace bioloc::mcl

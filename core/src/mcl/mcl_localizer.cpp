@@ -37,6 +37,11 @@ constexpr double kSettledShare = 0.95;
 // measured from: about the last 20 updates (the status monitor's baseline_rate).
 constexpr double kFitBaselineRate = 0.05;
 
+// A beam counts as passing through a wall when it crosses an occupied cell more than this
+// before its endpoint: beyond the range noise, the endpoint's own wall and a tracking error
+// of a few centimetres and hundredths of a radian at 10 m.
+constexpr double kThroughWallMargin = 0.5;
+
 template <typename Body>
 void forEachParticle(std::size_t n, const Body& body) {
   parallelFor(n, kGrain, [&](std::size_t begin, std::size_t end) {
@@ -311,12 +316,23 @@ bool MclLocalizer::scansStoppedFitting() {
     return false;
   }
   if (per_beam < fit_baseline_ - params_.relocalize_drop) {
-    ++poor_fit_streak_;  // poorly fitting scans do not move the baseline
+    // Poorly fitting scans do not move the baseline; they count only when the map rules
+    // the belief out (readings through walls), not when the sensor is covered.
+    if (contradictsTheMap()) ++poor_fit_streak_;
   } else {
     poor_fit_streak_ = 0;
     fit_baseline_ = (1.0 - kFitBaselineRate) * fit_baseline_ + kFitBaselineRate * per_beam;
   }
   return poor_fit_streak_ >= params_.relocalize_after;
+}
+
+bool MclLocalizer::contradictsTheMap() const {
+  if (params_.relocalize_through_share == 0.0) return true;
+  // The posterior's mode: the belief's best explanation of this scan (first on ties).
+  const auto best = std::max_element(log_weights_.begin(), log_weights_.end());
+  const Pose2D& pose = poses_[static_cast<std::size_t>(best - log_weights_.begin())];
+  const double through = static_cast<double>(sensor_.beamsThroughWalls(pose, kThroughWallMargin));
+  return through >= params_.relocalize_through_share * static_cast<double>(sensor_.beamCount());
 }
 
 void MclLocalizer::resample() {

@@ -30,6 +30,7 @@ constexpr ParameterRange kTemperingEss{0.0, 1.0};
 constexpr ParameterRange kSettleUpdates{1.0, 1000.0};
 constexpr ParameterRange kRelocalizeDrop{0.0, 100.0};
 constexpr ParameterRange kRelocalizeAfter{1.0, 1000.0};
+constexpr ParameterRange kThroughShare{0.0, 1.0};
 constexpr ParameterRange kRecoveryAlpha{0.0, 1.0};
 constexpr ParameterRange kUpdateMinD{0.0, 100.0};
 constexpr ParameterRange kMotionStepD{0.0, 100.0};
@@ -100,6 +101,7 @@ void validateMclParams(const MclParams& p) {
   check("global_settle_updates", static_cast<double>(p.global_settle_updates), kSettleUpdates);
   check("relocalize_drop", p.relocalize_drop, kRelocalizeDrop, "nats/beam");
   check("relocalize_after", static_cast<double>(p.relocalize_after), kRelocalizeAfter);
+  check("relocalize_through_share", p.relocalize_through_share, kThroughShare);
   check("resample_interval", static_cast<double>(p.resample_interval), kResampleInterval);
   check("recovery_alpha_slow", p.recovery_alpha_slow, kRecoveryAlpha);
   check("recovery_alpha_fast", p.recovery_alpha_fast, kRecoveryAlpha);

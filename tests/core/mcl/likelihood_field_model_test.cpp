@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "bioloc/core/error.hpp"
@@ -139,6 +140,23 @@ TEST_F(LikelihoodFieldModelTest, ProductOfTinyLikelihoodsDoesNotUnderflow) {
   ASSERT_EQ(model.setScan(scan), 60u);
   const double expected = 60.0 * std::log(static_cast<double>(1e-30f));  // about -4145
   EXPECT_NEAR(model.logLikelihood(truth_), expected, 1e-9 * std::abs(expected));
+}
+
+TEST_F(LikelihoodFieldModelTest, BeamsThroughWallsCountReadingsTheMapRulesOut) {
+  LaserScan scan = castScan(world_, truth_, 90, 2.0 * std::numbers::pi, 8.0, offset_);
+  LikelihoodFieldModel model(world_.field, {0.5, 0.5, 90, MclSensorModel::Product});
+  ASSERT_EQ(model.setScan(scan), 90u);
+  // At the pose the scan was cast from, every beam ends at the first wall it meets.
+  EXPECT_EQ(model.beamsThroughWalls(truth_, 0.5), 0u);
+  // 1 m east (beside the block at x >= 2.5), the westward beams cross the room's west
+  // wall and the eastward ones the block.
+  const std::size_t shifted =
+      model.beamsThroughWalls({truth_.x + 1.0, truth_.y, truth_.theta}, 0.5);
+  EXPECT_GT(shifted, 9u);
+  // A covered sensor: every reading 6 cm, far short of any wall, crosses nothing.
+  for (float& r : scan.ranges) r = 0.06f;
+  ASSERT_EQ(model.setScan(scan), 90u);
+  EXPECT_EQ(model.beamsThroughWalls({truth_.x + 1.0, truth_.y, truth_.theta}, 0.5), 0u);
 }
 
 TEST_F(LikelihoodFieldModelTest, ScanWithoutUsableBeamsSelectsNothing) {

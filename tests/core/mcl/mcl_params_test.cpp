@@ -58,7 +58,8 @@ TEST(MclParams, Presets) {
   EXPECT_EQ(literal.global_particles, 0u);  // nav2 starts globally with max_particles
   EXPECT_EQ(literal.global_tempering_ess, 0.0);
   EXPECT_EQ(literal.relocalize_drop, 0.0);  // nav2 stays lost
-  EXPECT_FALSE(MclParams{}.relocalize_from_prior);
+  EXPECT_FALSE(literal.relocalize_from_prior);
+  EXPECT_TRUE(MclParams{}.relocalize_from_prior);  // the through-wall test guards it
 
   for (std::string_view name : mclPresetNames()) {
     EXPECT_NO_THROW(validateMclParams(mclPreset(name)));

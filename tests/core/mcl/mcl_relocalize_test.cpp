@@ -80,10 +80,10 @@ TEST(MclRelocalize, AKidnappedFilterStartsOverAndFindsTheNewPlace) {
 
 TEST(MclRelocalize, WithoutItTheFilterStaysWhereItWas) {
   MclParams off;
-  off.relocalize_from_prior = true;
-  off.relocalize_drop = 0.0;     // AMCL
-  MclParams from_prior_default;  // a run from a prior is AMCL's filter by default
-  for (const MclParams& base : {off, from_prior_default}) {
+  off.relocalize_drop = 0.0;  // AMCL
+  MclParams not_from_prior;   // a run from a prior as AMCL's filter
+  not_from_prior.relocalize_from_prior = false;
+  for (const MclParams& base : {off, not_from_prior}) {
     MclParams params = base;
     params.seed = 1;
     const KidnapRun run = kidnap(params);
@@ -115,6 +115,51 @@ TEST(MclRelocalize, AGlobalStartRelocalizesAfterAKidnapByDefault) {
   }
   EXPECT_EQ(mcl.reinitializations(), 1u);
   EXPECT_LT(positionError(mcl.estimate().pose, after.back()), 0.15);
+}
+
+// Tracks along y = 2.5 eastwards; scans [4, 16) read 6 cm on their first half (a covered
+// window): valid readings that fit nowhere. Returns the filter after the drive.
+struct CoveredRun {
+  std::size_t reinitializations = 0;
+  double final_error = 0.0;
+};
+
+CoveredRun coveredHalf(const MclParams& params) {
+  const SyntheticWorld& world = mcl_test::asymmetricRoom();
+  const std::vector<Pose2D> path = straight({0.8, 2.5, 0.0}, 20, 0.25);
+  MclLocalizer mcl(world.field, world.free_mask, params);
+  mcl.initializeGaussian(path.front(), 0.1, 0.05);
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    LaserScan scan = castScan(world, path[k], kBeams, kFov, kRangeMax);
+    if (k >= 4 && k < 16) {
+      for (std::size_t i = 0; i < scan.ranges.size() / 2; ++i) scan.ranges[i] = 0.06f;
+    }
+    mcl.update(between(path[k - 1], path[k]), scan);
+  }
+  return {mcl.reinitializations(), positionError(mcl.estimate().pose, path.back())};
+}
+
+TEST(MclRelocalize, ACoveredSensorDoesNotStartTheSearch) {
+  for (std::uint64_t seed : {1u, 2u}) {
+    MclParams params;  // relocalizes from a prior by default
+    params.seed = seed;
+    const CoveredRun run = coveredHalf(params);
+    EXPECT_EQ(run.reinitializations, 0u) << "seed " << seed;
+    EXPECT_LT(run.final_error, 0.15) << "seed " << seed;
+  }
+  // Without the through-wall test the same scans start the search.
+  MclParams every_poor_scan;
+  every_poor_scan.seed = 1;
+  every_poor_scan.relocalize_through_share = 0.0;
+  EXPECT_GE(coveredHalf(every_poor_scan).reinitializations, 1u);
+}
+
+TEST(MclRelocalize, AKidnapFromAPriorRelocalizesByDefault) {
+  MclParams params;
+  params.seed = 1;
+  const KidnapRun run = kidnap(params);
+  EXPECT_EQ(run.reinitializations, 1u);
+  EXPECT_LT(positionError(run.final_estimate.pose, run.final_truth), 0.15);
 }
 
 TEST(MclRelocalize, MoreUpdatesBelowTheDropAreAskedFor) {

@@ -49,6 +49,12 @@ class LikelihoodFieldModel {
   /// @brief pz of every selected beam for a pose, in beam order (for tests and tools).
   void beamLikelihoods(const Pose2D& pose, std::vector<double>& out) const;
 
+  /// @brief How many selected beams, cast from the sensor at `pose`, cross an occupied
+  /// cell (field value 1) more than `margin` metres before their endpoint: readings the
+  /// map rules out at that pose, as a wrong pose gives them and an occluded or covered
+  /// sensor (short readings) does not. Off-map stretches count as free.
+  [[nodiscard]] std::size_t beamsThroughWalls(const Pose2D& pose, double margin) const;
+
  private:
   // Hands the likelihood of each selected beam for one pose to `sink`, in beam order.
   template <typename Sink>
@@ -59,6 +65,8 @@ class LikelihoodFieldModel {
   double z_rand_term_ = 0.0;        // z_rand / range_max of the current scan
   std::vector<double> endpoint_x_;  // robot frame, in cells (metres / resolution)
   std::vector<double> endpoint_y_;
+  double sensor_x_ = 0.0;  // the sensor's origin in the robot frame, in cells
+  double sensor_y_ = 0.0;
 };
 
 }  // namespace bioloc::mcl

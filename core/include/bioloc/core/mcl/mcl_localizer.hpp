@@ -135,6 +135,9 @@ class MclLocalizer : public Localizer {
   void trackSettling();
   // Feeds the last weighing to the lost test; true when the belief should start over.
   [[nodiscard]] bool scansStoppedFitting();
+  // Whether this scan, cast from the best particle, passes through walls in at least
+  // MclParams::relocalize_through_share of its beams.
+  [[nodiscard]] bool contradictsTheMap() const;
   // Particles of a global start (MclParams::global_particles, or max_particles).
   [[nodiscard]] std::size_t globalStartSize() const;
   [[nodiscard]] bool onTheMap(const Pose2D& pose) const;

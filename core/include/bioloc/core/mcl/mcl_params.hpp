@@ -82,10 +82,16 @@ struct MclParams {
   /// (AMCL).
   double relocalize_drop = 0.5;
   std::size_t relocalize_after = 3;  ///< updates in a row below the drop
-  /// Also relocalize a run that started from a prior (initializeGaussian). false (default):
-  /// such a run is AMCL's filter, which holds its pose through a stretch of scans that
-  /// contradict the map (a covered sensor) and stays lost after a kidnap.
-  bool relocalize_from_prior = false;
+  /// A scan below the drop counts towards relocalize_after only when at least this share
+  /// of its beams, cast from the best particle, pass through a wall of the map: a wrong
+  /// pose (a kidnap) gives such readings, a covered or occluded sensor (short readings)
+  /// does not. Other scans below the drop neither count nor break the run. 0 = every scan
+  /// below the drop counts.
+  double relocalize_through_share = 0.15;
+  /// Also relocalize a run that started from a prior (initializeGaussian). true (default):
+  /// the through-wall test keeps a covered sensor from starting the search. false: such a
+  /// run is AMCL's filter, which stays lost after a kidnap.
+  bool relocalize_from_prior = true;
 
   std::size_t resample_interval = 1;  ///< [resample_interval] sensor updates per resampling
   double recovery_alpha_slow = 0.0;   ///< [recovery_alpha_slow] 0 = recovery off (nav2)
