@@ -119,9 +119,11 @@ void forEachMclField(MclParams& p, Visit&& visit) {
   visit("global_particles", p.global_particles);
   visit("global_tempering_ess", p.global_tempering_ess);
   visit("global_settle_updates", p.global_settle_updates);
+  visit("global_climb_particles", p.global_climb_particles);
   visit("relocalize_drop", p.relocalize_drop);
   visit("relocalize_after", p.relocalize_after);
   visit("relocalize_through_share", p.relocalize_through_share);
+  visit("relocalize_margin", p.relocalize_margin);
   visit("relocalize_from_prior", p.relocalize_from_prior);
   visit("resample_interval", p.resample_interval);
   visit("recovery_alpha_slow", p.recovery_alpha_slow);

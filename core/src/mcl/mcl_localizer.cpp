@@ -11,6 +11,7 @@
 #include "bioloc/core/error.hpp"
 #include "bioloc/core/map_limits.hpp"
 #include "bioloc/core/mcl/kld_sampling.hpp"
+#include "bioloc/core/mcl/likelihood_climb.hpp"
 #include "bioloc/core/mcl/systematic_resampler.hpp"
 
 namespace bioloc {
@@ -113,6 +114,8 @@ MclLocalizer::MclLocalizer(SharedLikelihoodGrid field, const Grid2D<std::uint8_t
   next_poses_.reserve(n);
   log_weights_.reserve(n);
   scan_log_likelihood_.reserve(n);
+  search_log_likelihood_.reserve(n);
+  uniform_log_prior_.reserve(n);
   weights_.reserve(n);
   cumulative_.reserve(n);
   guide_.reserve(n);
@@ -121,13 +124,17 @@ MclLocalizer::MclLocalizer(SharedLikelihoodGrid field, const Grid2D<std::uint8_t
   kld_bins_.reserve(n);
 }
 
-void MclLocalizer::initializeGlobal() {
-  const mcl::StreamDraws draws = rng_.stream(epoch_++, RngStream::InitPose);
-  poses_.resize(globalStartSize());
-  forEachParticle(poses_.size(), [&](std::size_t i) {
+void MclLocalizer::drawGlobalStart(std::uint64_t epoch, std::vector<Pose2D>& out) const {
+  const mcl::StreamDraws draws = rng_.stream(epoch, RngStream::InitPose);
+  out.resize(globalStartSize());
+  forEachParticle(out.size(), [&](std::size_t i) {
     const mcl::IndexDraws d = draws.at(i);
-    poses_[i] = free_space_.sample(d.uniform(0), d.uniform(1), d.uniform(2), d.uniform(3));
+    out[i] = free_space_.sample(d.uniform(0), d.uniform(1), d.uniform(2), d.uniform(3));
   });
+}
+
+void MclLocalizer::initializeGlobal() {
+  drawGlobalStart(epoch_++, poses_);
   startNewBelief();
   settling_ = true;
   started_globally_ = true;
@@ -190,7 +197,7 @@ PoseEstimate MclLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
     last_reinitialization_ = ReinitializationEvent{updates_, "every particle left the map"};
   }
   if (weigh(scan)) {
-    if (scansStoppedFitting()) {
+    if (scansStoppedFitting() && searchFitsClearlyBetter()) {
       // The belief no longer explains the scans (a kidnap): search the whole map again,
       // with this scan, as a global start does.
       initializeGlobal();
@@ -272,6 +279,7 @@ bool MclLocalizer::weigh(const LaserScan& scan) {
   scan_log_likelihood_.resize(n);
   forEachParticle(
       n, [&](std::size_t i) { scan_log_likelihood_[i] = sensor_.logLikelihood(poses_[i]); });
+  if (settling_) climbBestParticles();
   last_tempering_ = temperingExponent();
   const double beta = last_tempering_;
   // Before the weights change: the prior-weighted mean of the untempered likelihood, the
@@ -324,6 +332,63 @@ bool MclLocalizer::scansStoppedFitting() {
     fit_baseline_ = (1.0 - kFitBaselineRate) * fit_baseline_ + kFitBaselineRate * per_beam;
   }
   return poor_fit_streak_ >= params_.relocalize_after;
+}
+
+void MclLocalizer::climbBestParticles() {
+  (void)climbBest(poses_, log_weights_, scan_log_likelihood_,
+                  std::min(params_.global_climb_particles, poses_.size()));
+}
+
+double MclLocalizer::climbBest(std::span<Pose2D> poses, std::span<const double> log_prior,
+                               std::span<double> log_likelihood, std::size_t m) {
+  const std::size_t n = poses.size();
+  double best = -std::numeric_limits<double>::infinity();
+  if (m == 0) {
+    for (const double ll : log_likelihood) best = std::max(best, ll);
+    return best;
+  }
+  // The m particles of the highest posterior (prior weight times likelihood), ties to
+  // the lower index: a strict order, so the same set for any thread count.
+  indices_.resize(n);
+  std::iota(indices_.begin(), indices_.end(), std::size_t{0});
+  const auto better = [&](std::size_t a, std::size_t b) {
+    const double pa = log_prior[a] + log_likelihood[a];
+    const double pb = log_prior[b] + log_likelihood[b];
+    return pa > pb || (pa == pb && a < b);
+  };
+  std::nth_element(indices_.begin(), indices_.begin() + static_cast<std::ptrdiff_t>(m - 1),
+                   indices_.end(), better);
+  forEachParticle(m, [&](std::size_t k) {
+    const std::size_t i = indices_[k];
+    const mcl::ClimbedPose climbed = mcl::climbLikelihood(sensor_, poses[i], log_likelihood[i]);
+    poses[i] = climbed.pose;
+    log_likelihood[i] = climbed.log_likelihood;
+  });
+  for (const double ll : log_likelihood) best = std::max(best, ll);
+  return best;
+}
+
+bool MclLocalizer::searchFitsClearlyBetter() {
+  if (params_.global_climb_particles == 0) return true;  // nothing to compare: start over
+  const std::size_t beams = sensor_.beamCount();
+  const std::size_t m = params_.global_climb_particles;
+  // The belief's best explanation of this scan, climbed: a filter that a long stride has
+  // only thrown off (not a kidnap) finds its fit again here.
+  next_poses_.assign(poses_.begin(), poses_.end());
+  search_log_likelihood_.assign(scan_log_likelihood_.begin(), scan_log_likelihood_.end());
+  const double belief =
+      climbBest(next_poses_, log_weights_, search_log_likelihood_, std::min(m, poses_.size()));
+  // The search a global start would begin with (the same draws as the next
+  // initializeGlobal), its best particles climbed the same way.
+  drawGlobalStart(epoch_, next_poses_);
+  const std::size_t n = next_poses_.size();
+  search_log_likelihood_.resize(n);
+  forEachParticle(
+      n, [&](std::size_t i) { search_log_likelihood_[i] = sensor_.logLikelihood(next_poses_[i]); });
+  uniform_log_prior_.assign(n, 0.0);
+  const double search =
+      climbBest(next_poses_, uniform_log_prior_, search_log_likelihood_, std::min(m, n));
+  return search > belief + params_.relocalize_margin * static_cast<double>(beams);
 }
 
 bool MclLocalizer::contradictsTheMap() const {

@@ -60,6 +60,7 @@ MclParams mclPreset(std::string_view name) {
     params.kld_predicted = false;
     params.global_particles = 0;
     params.global_tempering_ess = 0.0;
+    params.global_climb_particles = 0;
     params.relocalize_drop = 0.0;
     params.relocalize_from_prior = false;
     return params;
@@ -99,9 +100,11 @@ void validateMclParams(const MclParams& p) {
   check("global_particles", static_cast<double>(p.global_particles), kGlobalParticles);
   check("global_tempering_ess", p.global_tempering_ess, kTemperingEss);
   check("global_settle_updates", static_cast<double>(p.global_settle_updates), kSettleUpdates);
+  check("global_climb_particles", static_cast<double>(p.global_climb_particles), kGlobalParticles);
   check("relocalize_drop", p.relocalize_drop, kRelocalizeDrop, "nats/beam");
   check("relocalize_after", static_cast<double>(p.relocalize_after), kRelocalizeAfter);
   check("relocalize_through_share", p.relocalize_through_share, kThroughShare);
+  check("relocalize_margin", p.relocalize_margin, kRelocalizeDrop, "nats/beam");
   check("resample_interval", static_cast<double>(p.resample_interval), kResampleInterval);
   check("recovery_alpha_slow", p.recovery_alpha_slow, kRecoveryAlpha);
   check("recovery_alpha_fast", p.recovery_alpha_fast, kRecoveryAlpha);

@@ -55,6 +55,10 @@ TEST(MclAllocation, UpdateDoesNotAllocateAfterWarmUp) {
   const mcl_test::SyntheticWorld& world = mcl_test::asymmetricRoom();
   MclParams params = mclPreset("augmented");  // recovery draws take part too
   params.max_particles = 5000;
+  // The second pass replays the drive from its fourth scan, a kidnap for the filter; a
+  // relocalization records its reason (a string), which is no part of the steady state.
+  params.relocalize_drop = 0.0;
+
   MclLocalizer mcl(world.field, world.free_mask, params);
   mcl.initializeGlobal();
 

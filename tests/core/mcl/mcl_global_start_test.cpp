@@ -31,6 +31,7 @@ MclParams amclGlobalStart(std::uint64_t seed) {
   MclParams p;
   p.global_particles = 0;
   p.global_tempering_ess = 0.0;
+  p.global_climb_particles = 0;
   p.seed = seed;
   return p;
 }

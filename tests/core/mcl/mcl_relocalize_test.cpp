@@ -31,6 +31,7 @@ std::vector<Pose2D> straight(const Pose2D& start, int steps, double forward) {
 // the odometry never sees the carry.
 struct KidnapRun {
   std::size_t updates_to_relocalize = 0;  // 0 = never
+  std::size_t updates_to_find = 0;        // first update within 0.15 m from then on; 0 = never
   PoseEstimate final_estimate;
   Pose2D final_truth;
   std::size_t reinitializations = 0;
@@ -54,6 +55,9 @@ KidnapRun kidnap(const MclParams& params) {
     mcl.update(between(after[k - 1], after[k]), castScan(world, after[k], kBeams, kFov, kRangeMax));
     if (run.updates_to_relocalize == 0 && mcl.reinitializations() > 0)
       run.updates_to_relocalize = k;
+    const bool near = positionError(mcl.estimate().pose, after[k]) < 0.15;
+    if (!near) run.updates_to_find = 0;
+    if (near && run.updates_to_find == 0) run.updates_to_find = k;
   }
   run.final_estimate = mcl.estimate();
   run.final_truth = after.back();
@@ -69,7 +73,7 @@ TEST(MclRelocalize, AKidnappedFilterStartsOverAndFindsTheNewPlace) {
     params.seed = seed;
     const KidnapRun run = kidnap(params);
     EXPECT_EQ(run.reinitializations, 1u) << "seed " << seed;
-    // relocalize_after = 3: the third poorly fitting scan starts the search.
+    // relocalize_after = 1: the first poorly fitting scan starts the search.
     EXPECT_EQ(run.updates_to_relocalize, params.relocalize_after) << "seed " << seed;
     EXPECT_LT(positionError(run.final_estimate.pose, run.final_truth), 0.15)
         << "seed " << seed << " settling " << run.settling << " confidence "
@@ -160,6 +164,33 @@ TEST(MclRelocalize, AKidnapFromAPriorRelocalizesByDefault) {
   const KidnapRun run = kidnap(params);
   EXPECT_EQ(run.reinitializations, 1u);
   EXPECT_LT(positionError(run.final_estimate.pose, run.final_truth), 0.15);
+}
+
+TEST(MclRelocalize, ClimbingFindsTheNewPlaceSooner) {
+  for (std::uint64_t seed : {1u, 2u}) {
+    // A sparse search (2000 particles over the room's 40 m² and all headings), where few
+    // particles start inside the product likelihood's basin.
+    MclParams climbing;
+    climbing.seed = seed;
+    climbing.global_particles = 2000;
+    MclParams tempered_only = climbing;
+    tempered_only.global_climb_particles = 0;  // the search as it was: tempering alone
+    const KidnapRun fast = kidnap(climbing);
+    const KidnapRun slow = kidnap(tempered_only);
+    ASSERT_NE(fast.updates_to_find, 0u) << "seed " << seed;
+    EXPECT_LE(fast.updates_to_find, 3u) << "seed " << seed;
+    EXPECT_TRUE(slow.updates_to_find == 0 || slow.updates_to_find > fast.updates_to_find)
+        << "seed " << seed << ": " << slow.updates_to_find << " against " << fast.updates_to_find;
+  }
+}
+
+TEST(MclRelocalize, StartsOverOnlyWhenTheSearchFitsClearlyBetter) {
+  MclParams params;
+  params.seed = 1;
+  EXPECT_EQ(kidnap(params).reinitializations, 1u);
+  // A margin no search can clear: the belief is kept, however badly it fits.
+  params.relocalize_margin = 100.0;
+  EXPECT_EQ(kidnap(params).reinitializations, 0u);
 }
 
 TEST(MclRelocalize, MoreUpdatesBelowTheDropAreAskedFor) {

@@ -133,6 +133,18 @@ class MclLocalizer : public Localizer {
   // log Σ wᵢ p(z|xᵢ) of this scan, before the weights take it in.
   [[nodiscard]] double logMeanLikelihood() const;
   void trackSettling();
+  // MclParams::global_climb_particles: the best-explaining particles climb this scan's
+  // likelihood (poses and scan_log_likelihood_ updated in place).
+  void climbBestParticles();
+  // The m particles of the highest log_prior + log_likelihood climb this scan's likelihood
+  // (in place); returns the highest log-likelihood of the set afterwards.
+  double climbBest(std::span<Pose2D> poses, std::span<const double> log_prior,
+                   std::span<double> log_likelihood, std::size_t m);
+  // Whether a fresh global search, its best particles climbed, explains this scan better
+  // than the belief's best particles climbed, by MclParams::relocalize_margin per beam.
+  [[nodiscard]] bool searchFitsClearlyBetter();
+  // The poses of a global start, drawn with the given epoch.
+  void drawGlobalStart(std::uint64_t epoch, std::vector<Pose2D>& out) const;
   // Feeds the last weighing to the lost test; true when the belief should start over.
   [[nodiscard]] bool scansStoppedFitting();
   // Whether this scan, cast from the best particle, passes through walls in at least
@@ -160,6 +172,9 @@ class MclLocalizer : public Localizer {
   std::vector<Pose2D> next_poses_;
   std::vector<double> log_weights_;          // log of the normalised weights
   std::vector<double> scan_log_likelihood_;  // this scan's log p(z|x) per particle
+  // Scratch of searchFitsClearlyBetter: the search's likelihoods and its uniform prior.
+  std::vector<double> search_log_likelihood_;
+  std::vector<double> uniform_log_prior_;
   // A global start not yet settled: weighing is tempered (MclParams::global_tempering_ess).
   bool settling_ = false;
   bool started_globally_ = false;  // the belief comes from a global start, not a prior

@@ -73,6 +73,12 @@ struct MclParams {
   /// Consecutive updates on which one cluster must hold global_settle_share of the weight
   /// before a global start counts as settled and weighing returns to β = 1 (AMCL).
   std::size_t global_settle_updates = 5;
+  /// Until a global start has settled, the particles that explain each scan best (this
+  /// many, by prior weight times likelihood) climb that scan's likelihood (a compass
+  /// search, mcl::climbLikelihood) before it is weighed: a particle near the true pose
+  /// lands inside the product likelihood's narrow basin, so the scans tell the places
+  /// apart within a few updates. 0 = off (AMCL).
+  std::size_t global_climb_particles = 1000;
 
   /// Relocalization when lost (beyond AMCL, whose recovery is off by default and, on, too
   /// slow for the product likelihood): when the mean scan log-likelihood per beam stays
@@ -81,13 +87,19 @@ struct MclParams {
   /// start settles; after a start from a prior only with relocalize_from_prior. 0 = off
   /// (AMCL).
   double relocalize_drop = 0.5;
-  std::size_t relocalize_after = 3;  ///< updates in a row below the drop
+  std::size_t relocalize_after = 1;  ///< updates in a row below the drop
   /// A scan below the drop counts towards relocalize_after only when at least this share
   /// of its beams, cast from the best particle, pass through a wall of the map: a wrong
   /// pose (a kidnap) gives such readings, a covered or occluded sensor (short readings)
   /// does not. Other scans below the drop neither count nor break the run. 0 = every scan
   /// below the drop counts.
   double relocalize_through_share = 0.15;
+  /// Before starting over, the filter compares this scan's best fit in a fresh global
+  /// search (its global_climb_particles best particles climbed) with the belief's (its best
+  /// particles climbed the same way), and starts over only when the search's is better by
+  /// more than this many nats per beam: a filter a long stride has thrown off keeps its
+  /// belief. Needs global_climb_particles > 0 (0 there: every trigger starts over).
+  double relocalize_margin = 0.1;
   /// Also relocalize a run that started from a prior (initializeGaussian). true (default):
   /// the through-wall test keeps a covered sensor from starting the search. false: such a
   /// run is AMCL's filter, which stays lost after a kidnap.
