@@ -63,8 +63,9 @@ class MclLocalizer : public Localizer {
   /// When the motion has carried every particle off the map (an odometry jump), the filter
   /// re-initializes globally before weighing, and counts it (reinitializations()), as the
   /// pose cells do when their activity leaves the map; and when the scans have stopped
-  /// fitting a belief from a global start (MclParams::relocalize_drop; from a prior too
-  /// with relocalize_from_prior), it re-initializes globally and
+  /// fitting the belief (MclParams::relocalize_drop, with beams through walls,
+  /// relocalize_through_share) and a fresh global search, climbed, explains this scan
+  /// clearly better than the belief (relocalize_margin), it re-initializes globally and
   /// weighs this scan again. The update gate (update_min_d /
   /// update_min_a) is the caller's job (UpdateGate). Before any initialization it starts
   /// globally, as the pose cells do.
