@@ -30,6 +30,7 @@ constexpr ParameterRange kTemperingEss{0.0, 1.0};
 constexpr ParameterRange kSettleUpdates{1.0, 1000.0};
 constexpr ParameterRange kRelocalizeDrop{0.0, 100.0};
 constexpr ParameterRange kRelocalizeAfter{1.0, 1000.0};
+constexpr ParameterRange kThroughShare{0.0, 1.0};
 constexpr ParameterRange kRecoveryAlpha{0.0, 1.0};
 constexpr ParameterRange kUpdateMinD{0.0, 100.0};
 constexpr ParameterRange kMotionStepD{0.0, 100.0};
@@ -59,6 +60,7 @@ MclParams mclPreset(std::string_view name) {
     params.kld_predicted = false;
     params.global_particles = 0;
     params.global_tempering_ess = 0.0;
+    params.global_climb_particles = 0;
     params.relocalize_drop = 0.0;
     params.relocalize_from_prior = false;
     params.field_from_surfaces = false;
@@ -99,8 +101,11 @@ void validateMclParams(const MclParams& p) {
   check("global_particles", static_cast<double>(p.global_particles), kGlobalParticles);
   check("global_tempering_ess", p.global_tempering_ess, kTemperingEss);
   check("global_settle_updates", static_cast<double>(p.global_settle_updates), kSettleUpdates);
+  check("global_climb_particles", static_cast<double>(p.global_climb_particles), kGlobalParticles);
   check("relocalize_drop", p.relocalize_drop, kRelocalizeDrop, "nats/beam");
   check("relocalize_after", static_cast<double>(p.relocalize_after), kRelocalizeAfter);
+  check("relocalize_through_share", p.relocalize_through_share, kThroughShare);
+  check("relocalize_margin", p.relocalize_margin, kRelocalizeDrop, "nats/beam");
   check("resample_interval", static_cast<double>(p.resample_interval), kResampleInterval);
   check("recovery_alpha_slow", p.recovery_alpha_slow, kRecoveryAlpha);
   check("recovery_alpha_fast", p.recovery_alpha_fast, kRecoveryAlpha);
