@@ -32,8 +32,7 @@ FitCurvature fitCurvature(const LikelihoodGrid& field, const Pose2D& pose,
     const double gx = sampler.gradX(k);
     const double gy = sampler.gradY(k);
     const double f = sampler.value(k);
-    // d(endpoint)/d(yaw) is the endpoint's lever arm turned by 90 degrees.
-    const Eigen::Vector3d j(gx, gy, gx * (-s * ex - c * ey) + gy * (c * ex - s * ey));
+    const Eigen::Vector3d j = poseGradient(gx, gy, ex, ey, c, s);
     out.information.noalias() += j * j.transpose();
     squared_residuals += (1.0 - f) * (1.0 - f);
   }

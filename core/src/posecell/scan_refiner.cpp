@@ -42,7 +42,7 @@ double linearize(const LikelihoodGrid& field, FieldSampler& sampler,
     const double fy = sampler.gradY(k);
     total += f;
     // Residual 1 - F; its Jacobian is -dF/dpose.
-    const Eigen::Vector3d j(-fx, -fy, -(fx * (-s * ex - c * ey) + fy * (c * ex - s * ey)));
+    const Eigen::Vector3d j = -poseGradient(fx, fy, ex, ey, c, s);
     h += j * j.transpose();
     g += j * (1.0 - f);
   }

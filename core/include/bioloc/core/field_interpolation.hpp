@@ -1,5 +1,7 @@
 #pragma once
 
+#include <Eigen/Core>
+
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -10,6 +12,15 @@
 #include "bioloc/core/pose2d.hpp"
 
 namespace bioloc {
+
+/// @brief The gradient with respect to the pose (x, y, yaw) of a field read at robot-frame
+/// endpoint (ex, ey): (fx, fy) the field's gradient at its world point, (c, s) the cosine
+/// and sine of the pose's heading. The yaw term is the endpoint's lever arm turned by 90
+/// degrees. The scan refiner and the fit's curvature share it.
+[[nodiscard]] inline Eigen::Vector3d poseGradient(double fx, double fy, double ex, double ey,
+                                                  double c, double s) {
+  return {fx, fy, fx * (-s * ex - c * ey) + fy * (c * ex - s * ey)};
+}
 
 /// @brief Bilinear value of `field` at world point (x, y), its values sitting at cell
 /// centres, and the value's gradient (per metre) into gx, gy. Cells off the grid read as
