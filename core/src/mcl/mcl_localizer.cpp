@@ -181,6 +181,7 @@ void MclLocalizer::startNewBelief() {
   last_tempering_ = 1.0;
   have_fit_baseline_ = false;
   poor_fit_streak_ = 0;
+  search_cooldown_ = 0;
   estimate_stale_ = true;
 }
 
@@ -197,13 +198,20 @@ PoseEstimate MclLocalizer::update(const Pose2D& motion, const LaserScan& scan) {
     last_reinitialization_ = ReinitializationEvent{updates_, "every particle left the map"};
   }
   if (weigh(scan)) {
-    if (scansStoppedFitting() && searchFitsClearlyBetter()) {
-      // The belief no longer explains the scans (a kidnap): search the whole map again,
-      // with this scan, as a global start does.
-      initializeGlobal();
-      ++reinitializations_;
-      last_reinitialization_ = ReinitializationEvent{updates_, "the scans stopped fitting"};
-      (void)weigh(scan);
+    if (search_cooldown_ > 0) --search_cooldown_;
+    if (scansStoppedFitting() && search_cooldown_ == 0) {
+      if (searchFitsClearlyBetter()) {
+        // The belief no longer explains the scans (a kidnap): search the whole map again,
+        // with this scan, as a global start does.
+        initializeGlobal();
+        ++reinitializations_;
+        last_reinitialization_ = ReinitializationEvent{updates_, "the scans stopped fitting"};
+        (void)weigh(scan);
+      } else {
+        // The belief still explains the scan best (a changed map, a long stride): the
+        // search costs a global start's scoring, so it waits before trying again.
+        search_cooldown_ = kRejectedSearchCooldownUpdates;
+      }
     }
     if (++weighings_since_resample_ >= params_.resample_interval) resample();
   }
@@ -369,6 +377,7 @@ double MclLocalizer::climbBest(std::span<Pose2D> poses, std::span<const double> 
 }
 
 bool MclLocalizer::searchFitsClearlyBetter() {
+  ++relocalization_searches_;
   if (params_.global_climb_particles == 0) return true;  // nothing to compare: start over
   const std::size_t beams = sensor_.beamCount();
   const std::size_t m = params_.global_climb_particles;

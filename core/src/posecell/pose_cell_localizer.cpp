@@ -43,6 +43,7 @@ void PoseCellLocalizer::initializeGaussian(const Pose2D& mean, double sigma_xy,
 }
 
 void PoseCellLocalizer::reinitialize(const char* reason) {
+  poor_fit_streak_ = 0;  // the restarted belief is judged on its own scans
   if (!network_.params().reinitialize_when_dead) {
     // Left empty on purpose: count the death once, not every update while it lasts.
     if (!dead_) ++reinitializations_;
@@ -112,12 +113,15 @@ constexpr double kHeldPlaceAngle = 0.5;
 
 }  // namespace
 
+double PoseCellLocalizer::fitAtOutput(const LaserScan& scan) {
+  // Zero iterations: only the fit at the output pose is wanted.
+  return refiner_.refine(output_.pose, scan, network_.params().max_beams, 0, 0.0, 0.0).start_score;
+}
+
 void PoseCellLocalizer::relocalizeFromMap(const LaserScan& scan) {
   const PoseCellParams& p = network_.params();
   if (p.relocalize_places == 0 || !(p.relocalize_below_fit > 0.0)) return;
-  if (!p.refinement && !view_cells_) {
-    fit_ = refiner_.refine(output_.pose, scan, p.max_beams, 0, 0.0, 0.0).start_score;
-  }
+  if (!p.refinement && !view_cells_) fit_ = fitAtOutput(scan);
   poor_fit_streak_ = fit_ < p.relocalize_below_fit ? poor_fit_streak_ + 1 : 0;
   if (poor_fit_streak_ < p.relocalize_after) return;
   poor_fit_streak_ = 0;
@@ -142,10 +146,7 @@ void PoseCellLocalizer::consultViewCells(const LaserScan& scan) {
   if (!view_cells_) return;
   const auto start = std::chrono::steady_clock::now();
   const PoseCellParams& p = network_.params();
-  if (!p.refinement) {
-    // Zero iterations: only the fit at the centroid is wanted.
-    fit_ = refiner_.refine(output_.pose, scan, p.max_beams, 0, 0.0, 0.0).start_score;
-  }
+  if (!p.refinement) fit_ = fitAtOutput(scan);
   for (const ViewCellInjection& injection : view_cells_->observe(scan, output_, fit_, updates_)) {
     network_.inject(injection.pose, injection.energy);
   }

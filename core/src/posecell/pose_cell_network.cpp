@@ -75,6 +75,11 @@ std::size_t PoseCellNetwork::startGlobal(const std::vector<std::uint8_t>& free_c
   return count;
 }
 
+double PoseCellNetwork::searchRatio() const {
+  // (p / max p)^gamma >= floor  <=>  p >= floor^(1/gamma) max p.
+  return std::pow(params_.global_start_floor, 1.0 / params_.observation_gamma);
+}
+
 void PoseCellNetwork::prepareSearch(const std::vector<std::uint8_t>& free_cells) {
   if (!global_search_ready_) {
     global_search_ = posecell::GlobalStartSearch(observation_.grid(), observation_, geometry_);
@@ -91,7 +96,7 @@ std::vector<PoseCellNetwork::FittingPlace> PoseCellNetwork::searchPlaces(
   if (!search_has_free_cells_) prepareSearch(free_cells);
   std::vector<FittingPlace> places;
   std::vector<posecell::ScoredCell> ranked;
-  const double ratio = std::pow(params_.global_start_floor, 1.0 / params_.observation_gamma);
+  const double ratio = searchRatio();
   if (max_places == 0 ||
       !global_search_.run(observation_, scan, params_.max_beams, ratio, kSearchCells, ranked)) {
     return places;
@@ -115,8 +120,7 @@ std::vector<PoseCellNetwork::FittingPlace> PoseCellNetwork::searchPlaces(
 }
 
 posecell::ObservationOutcome PoseCellNetwork::observeGlobalStart(const LaserScan& scan) {
-  // (p / max p)^gamma >= floor  <=>  p >= floor^(1/gamma) max p.
-  const double ratio = std::pow(params_.global_start_floor, 1.0 / params_.observation_gamma);
+  const double ratio = searchRatio();
   if (!global_search_.run(observation_, scan, params_.max_beams, ratio, params_.max_active_cells,
                           kept_)) {
     // No usable beam: the belief stays pending, the field unchanged.

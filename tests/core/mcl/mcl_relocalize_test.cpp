@@ -35,6 +35,7 @@ struct KidnapRun {
   PoseEstimate final_estimate;
   Pose2D final_truth;
   std::size_t reinitializations = 0;
+  std::size_t searches = 0;
   bool settling = false;
 };
 
@@ -62,6 +63,7 @@ KidnapRun kidnap(const MclParams& params) {
   run.final_estimate = mcl.estimate();
   run.final_truth = after.back();
   run.reinitializations = mcl.reinitializations();
+  run.searches = mcl.relocalizationSearches();
   run.settling = mcl.settling();
   return run;
 }
@@ -190,7 +192,12 @@ TEST(MclRelocalize, StartsOverOnlyWhenTheSearchFitsClearlyBetter) {
   EXPECT_EQ(kidnap(params).reinitializations, 1u);
   // A margin no search can clear: the belief is kept, however badly it fits.
   params.relocalize_margin = 100.0;
-  EXPECT_EQ(kidnap(params).reinitializations, 0u);
+  const KidnapRun kept = kidnap(params);
+  EXPECT_EQ(kept.reinitializations, 0u);
+  // A search the belief won costs a global start's scoring: the next one waits 5 weighed
+  // updates, so the 15 updates after the kidnap run at most one search in five.
+  EXPECT_GE(kept.searches, 1u);
+  EXPECT_LE(kept.searches, 4u);
 }
 
 TEST(MclRelocalize, MoreUpdatesBelowTheDropAreAskedFor) {

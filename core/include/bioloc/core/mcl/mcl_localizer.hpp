@@ -102,6 +102,10 @@ class MclLocalizer : public Localizer {
   /// @brief The recovery probability the last resample() used (recoveryProbability() is
   /// reset to 0 once random particles have been injected, as AMCL does).
   [[nodiscard]] double lastRecoveryProbability() const { return last_recovery_probability_; }
+  /// @brief Global searches run because the scans stopped fitting (relocalize_drop),
+  /// whether or not they replaced the belief. After one the belief wins, the next waits
+  /// 5 weighed updates.
+  [[nodiscard]] std::size_t relocalizationSearches() const { return relocalization_searches_; }
   /// @brief Global re-initializations in update() because every particle had left the map.
   [[nodiscard]] std::size_t reinitializations() const override { return reinitializations_; }
   /// @brief The most recent re-initialization, if any.
@@ -187,6 +191,10 @@ class MclLocalizer : public Localizer {
   bool have_fit_baseline_ = false;
   double fit_baseline_ = 0.0;
   std::size_t poor_fit_streak_ = 0;
+  // Weighed updates before a search may run again after one that the belief won.
+  static constexpr std::size_t kRejectedSearchCooldownUpdates = 5;
+  std::size_t search_cooldown_ = 0;
+  std::size_t relocalization_searches_ = 0;
   std::vector<double> weights_;
   std::vector<double> cumulative_;
   mcl::GuideTable guide_;

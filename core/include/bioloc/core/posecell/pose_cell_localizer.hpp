@@ -106,6 +106,8 @@ class PoseCellLocalizer final : public Localizer {
   // relocalize_below_fit: counts poorly fitting updates, and after relocalize_after of
   // them injects the places a search of the whole map finds for the scan.
   void relocalizeFromMap(const LaserScan& scan);
+  // The refinement field's fit of `scan` at the output pose (when no refinement gave it).
+  double fitAtOutput(const LaserScan& scan);
 
   PoseCellNetwork network_;
   posecell::ScanRefiner refiner_;

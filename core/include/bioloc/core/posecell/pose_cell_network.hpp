@@ -80,9 +80,10 @@ class PoseCellNetwork {
     double score = 0.0;
   };
   /// @brief The best places for `scan` over the whole free space (`free_cells`, as for
-  /// startGlobal()), best first, at most max_places, each farther than distance (m) or
-  /// angle (rad) from every better one: the coarse-to-fine search of a global start over
-  /// the cells within its ratio of the best (at most kSearchCells of them), leaving the
+  /// startGlobal(); the network keeps the first free cells it is given, by this or by
+  /// startGlobal(), so every call must pass the same), best first, at most max_places, each farther
+  /// than distance (m) or angle (rad) from every better one: the coarse-to-fine search of a global
+  /// start over the cells within its ratio of the best (at most kSearchCells of them), leaving the
   /// belief as it is. Empty when the scan has no usable beam. The same on any thread count.
   std::vector<FittingPlace> searchPlaces(const LaserScan& scan,
                                          const std::vector<std::uint8_t>& free_cells,
@@ -157,6 +158,9 @@ class PoseCellNetwork {
   posecell::ObservationOutcome observeGlobalStart(const LaserScan& scan);
   // Builds the search (its pooled grids) on first use and gives it the free cells.
   void prepareSearch(const std::vector<std::uint8_t>& free_cells);
+  // The score ratio to the best that the search keeps: the cells whose first-scan activity
+  // reaches global_start_floor of the best's.
+  [[nodiscard]] double searchRatio() const;
 };
 
 }  // namespace bioloc
