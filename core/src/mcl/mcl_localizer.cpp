@@ -115,7 +115,7 @@ MclLocalizer::MclLocalizer(SharedLikelihoodGrid field, const Grid2D<std::uint8_t
   log_weights_.reserve(n);
   scan_log_likelihood_.reserve(n);
   search_log_likelihood_.reserve(n);
-  uniform_log_prior_.reserve(n);
+  ranking_log_prior_.reserve(n);
   weights_.reserve(n);
   cumulative_.reserve(n);
   guide_.reserve(n);
@@ -385,8 +385,15 @@ bool MclLocalizer::searchFitsClearlyBetter() {
   // only thrown off (not a kidnap) finds its fit again here.
   next_poses_.assign(poses_.begin(), poses_.end());
   search_log_likelihood_.assign(scan_log_likelihood_.begin(), scan_log_likelihood_.end());
-  const double belief =
-      climbBest(next_poses_, log_weights_, search_log_likelihood_, std::min(m, poses_.size()));
+  // log_weights_ already hold this scan (the posterior): the weights before it, up to a
+  // constant, are the posterior less the scan's likelihood, so that the ranking is by
+  // posterior (prior + likelihood), with the likelihood counted once.
+  ranking_log_prior_.resize(poses_.size());
+  for (std::size_t i = 0; i < poses_.size(); ++i) {
+    ranking_log_prior_[i] = log_weights_[i] - scan_log_likelihood_[i];
+  }
+  const double belief = climbBest(next_poses_, ranking_log_prior_, search_log_likelihood_,
+                                  std::min(m, poses_.size()));
   // The search a global start would begin with (the same draws as the next
   // initializeGlobal), its best particles climbed the same way.
   drawGlobalStart(epoch_, next_poses_);
@@ -394,9 +401,9 @@ bool MclLocalizer::searchFitsClearlyBetter() {
   search_log_likelihood_.resize(n);
   forEachParticle(
       n, [&](std::size_t i) { search_log_likelihood_[i] = sensor_.logLikelihood(next_poses_[i]); });
-  uniform_log_prior_.assign(n, 0.0);
+  ranking_log_prior_.assign(n, 0.0);
   const double search =
-      climbBest(next_poses_, uniform_log_prior_, search_log_likelihood_, std::min(m, n));
+      climbBest(next_poses_, ranking_log_prior_, search_log_likelihood_, std::min(m, n));
   return search > belief + params_.relocalize_margin * static_cast<double>(beams);
 }
 

@@ -177,9 +177,10 @@ class MclLocalizer : public Localizer {
   std::vector<Pose2D> next_poses_;
   std::vector<double> log_weights_;          // log of the normalised weights
   std::vector<double> scan_log_likelihood_;  // this scan's log p(z|x) per particle
-  // Scratch of searchFitsClearlyBetter: the search's likelihoods and its uniform prior.
+  // Scratch of searchFitsClearlyBetter: the search's likelihoods, and the prior that ranks
+  // the particles to climb (the belief's weights before the scan; uniform for the search).
   std::vector<double> search_log_likelihood_;
-  std::vector<double> uniform_log_prior_;
+  std::vector<double> ranking_log_prior_;
   // A global start not yet settled: weighing is tempered (MclParams::global_tempering_ess).
   bool settling_ = false;
   bool started_globally_ = false;  // the belief comes from a global start, not a prior
