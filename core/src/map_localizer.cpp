@@ -7,6 +7,7 @@
 #include "bioloc/core/fit_curvature.hpp"
 #include "bioloc/core/likelihood_grid_builder.hpp"
 #include "bioloc/core/mcl/mcl_localizer.hpp"
+#include "bioloc/core/obstacle_surface.hpp"
 #include "bioloc/core/pose_covariance.hpp"
 #include "bioloc/core/posecell/pose_cell_localizer.hpp"
 
@@ -28,14 +29,18 @@ std::unique_ptr<PoseCellLocalizer> makePoseCells(const PoseCellSetup& p, const O
   // the paper's occupancy 2x2-max grid or a wider field is asked for (or the map is too
   // coarse for the refinement's: observationFieldSigma()). One grid, shared, on the
   // bundled 0.05 m maps.
-  field = shareGrid(buildLikelihoodField(map, p.field));
+  // Both fields measure distances to the same sites: with from_surfaces the obstacles'
+  // surface, found once here rather than once per field.
+  const OccupancyGrid surface = p.field.from_surfaces ? obstacleSurface(map) : OccupancyGrid{};
+  const OccupancyGrid& sites = p.field.from_surfaces ? surface : map;
+  field = shareGrid(buildLikelihoodField(sites, {p.field.sigma, p.field.max_distance, false}));
   SharedLikelihoodGrid observation = field;
   const double observation_sigma = observationFieldSigma(p, map.geometry().resolution);
   if (p.observation == PoseCellObservation::OccupancyMax) {
     observation = shareGrid(buildOccupancyMaxGrid(map));
   } else if (observation_sigma != p.field.sigma) {
-    observation = shareGrid(buildLikelihoodField(
-        map, {observation_sigma, p.field.max_distance, p.field.from_surfaces}));
+    observation =
+        shareGrid(buildLikelihoodField(sites, {observation_sigma, p.field.max_distance, false}));
   }
   return std::make_unique<PoseCellLocalizer>(std::move(observation), field, map.freeMask(),
                                              p.network);

@@ -126,6 +126,7 @@ posecell::ObservationOutcome PoseCellNetwork::observeGlobalStart(const LaserScan
     // No usable beam: the belief stays pending, the field unchanged.
     return observation_.apply(scan, params_.observation_gamma, params_.max_beams, field_);
   }
+  global_start_stats_ = global_search_.stats();
   global_pending_ = false;
   seeds_.clear();
   for (const posecell::ScoredCell& c : kept_) seeds_.push_back({c.ix, c.iy, c.itheta});

@@ -68,7 +68,7 @@ class PoseCellNetwork {
   [[nodiscard]] bool globalStartPending() const { return global_pending_; }
   /// @brief Counts of the last coarse-to-fine global start.
   [[nodiscard]] const posecell::GlobalStartStats& globalStartStats() const {
-    return global_search_.stats();
+    return global_start_stats_;
   }
   /// @brief Adds energy at a pose, trilinearly over the 2x2x2 surrounding cells (the hook
   /// for local view cells).
@@ -154,6 +154,8 @@ class PoseCellNetwork {
   std::vector<posecell::CellIndex3> seeds_;
 
   bool search_has_free_cells_ = false;
+  // The counts of the last global start's search (searchPlaces() runs the search too).
+  posecell::GlobalStartStats global_start_stats_;
 
   posecell::ObservationOutcome observeGlobalStart(const LaserScan& scan);
   // Builds the search (its pooled grids) on first use and gives it the free cells.
